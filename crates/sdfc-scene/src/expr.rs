@@ -1,0 +1,484 @@
+//! The expression language for scalar parameters: `"sin(time) * 0.5 + 1"`.
+
+use crate::error::{Diagnostic, ErrorKind};
+use crate::span::Span;
+use crate::suggest::did_you_mean;
+
+/// A built-in function callable from expressions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Func {
+    /// Sine of radians.
+    Sin,
+    /// Cosine of radians.
+    Cos,
+    /// Tangent of radians.
+    Tan,
+    /// Absolute value.
+    Abs,
+    /// Smaller of two.
+    Min,
+    /// Larger of two.
+    Max,
+    /// `clamp(x, lo, hi)`.
+    Clamp,
+    /// `mix(a, b, t) = a + (b - a) * t`.
+    Mix,
+    /// Square root (of a non-negative number).
+    Sqrt,
+    /// `pow(x, y)`, x ≥ 0.
+    Pow,
+    /// Round down.
+    Floor,
+    /// `x - floor(x)`.
+    Fract,
+    /// `mod(x, y) = x - y * floor(x / y)`, the GLSL definition.
+    Mod,
+    /// Sign: -1, 0 or 1.
+    Sign,
+    /// `smoothstep(e0, e1, x)`.
+    Smoothstep,
+    /// e to the power x.
+    Exp,
+}
+
+impl Func {
+    /// Every function, for listings and suggestions.
+    pub const ALL: [Func; 16] = [
+        Func::Sin,
+        Func::Cos,
+        Func::Tan,
+        Func::Abs,
+        Func::Min,
+        Func::Max,
+        Func::Clamp,
+        Func::Mix,
+        Func::Sqrt,
+        Func::Pow,
+        Func::Floor,
+        Func::Fract,
+        Func::Mod,
+        Func::Sign,
+        Func::Smoothstep,
+        Func::Exp,
+    ];
+
+    /// The name used in scene files and in both shading languages.
+    pub fn name(self) -> &'static str {
+        match self {
+            Func::Sin => "sin",
+            Func::Cos => "cos",
+            Func::Tan => "tan",
+            Func::Abs => "abs",
+            Func::Min => "min",
+            Func::Max => "max",
+            Func::Clamp => "clamp",
+            Func::Mix => "mix",
+            Func::Sqrt => "sqrt",
+            Func::Pow => "pow",
+            Func::Floor => "floor",
+            Func::Fract => "fract",
+            Func::Mod => "mod",
+            Func::Sign => "sign",
+            Func::Smoothstep => "smoothstep",
+            Func::Exp => "exp",
+        }
+    }
+
+    /// How many arguments it takes.
+    pub fn arity(self) -> usize {
+        match self {
+            Func::Min | Func::Max | Func::Pow | Func::Mod => 2,
+            Func::Clamp | Func::Mix | Func::Smoothstep => 3,
+            _ => 1,
+        }
+    }
+
+    /// The function by its scene-file name.
+    pub fn from_name(name: &str) -> Option<Func> {
+        Func::ALL.into_iter().find(|f| f.name() == name)
+    }
+
+    /// Evaluates the function in f32, with the same definitions the shaders use.
+    pub fn apply(self, a: &[f32]) -> f32 {
+        match self {
+            Func::Sin => a[0].sin(),
+            Func::Cos => a[0].cos(),
+            Func::Tan => a[0].tan(),
+            Func::Abs => a[0].abs(),
+            Func::Min => a[0].min(a[1]),
+            Func::Max => a[0].max(a[1]),
+            Func::Clamp => a[0].max(a[1]).min(a[2]),
+            Func::Mix => a[0] + (a[1] - a[0]) * a[2],
+            Func::Sqrt => a[0].sqrt(),
+            Func::Pow => a[0].powf(a[1]),
+            Func::Floor => a[0].floor(),
+            Func::Fract => a[0] - a[0].floor(),
+            Func::Mod => a[0] - a[1] * (a[0] / a[1]).floor(),
+            Func::Sign => {
+                if a[0] > 0.0 {
+                    1.0
+                } else if a[0] < 0.0 {
+                    -1.0
+                } else {
+                    0.0
+                }
+            }
+            Func::Smoothstep => {
+                let t = ((a[2] - a[0]) / (a[1] - a[0])).clamp(0.0, 1.0);
+                t * t * (3.0 - 2.0 * t)
+            }
+            Func::Exp => a[0].exp(),
+        }
+    }
+}
+
+/// A binary arithmetic operator.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum BinOp {
+    /// `+`
+    Add,
+    /// `-`
+    Sub,
+    /// `*`
+    Mul,
+    /// `/`
+    Div,
+}
+
+impl BinOp {
+    /// Applies the operator in f32.
+    pub fn apply(self, a: f32, b: f32) -> f32 {
+        match self {
+            BinOp::Add => a + b,
+            BinOp::Sub => a - b,
+            BinOp::Mul => a * b,
+            BinOp::Div => a / b,
+        }
+    }
+
+    /// The operator's symbol.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            BinOp::Add => "+",
+            BinOp::Sub => "-",
+            BinOp::Mul => "*",
+            BinOp::Div => "/",
+        }
+    }
+}
+
+/// A parsed expression with the span of each node (absolute, in the scene file).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Expr {
+    /// What this node is.
+    pub kind: ExprKind,
+    /// Where it is in the scene file.
+    pub span: Span,
+}
+
+/// The expression node kinds.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ExprKind {
+    /// A literal number.
+    Num(f64),
+    /// Seconds since the start: the only non-constant input.
+    Time,
+    /// Unary minus.
+    Neg(Box<Expr>),
+    /// `a op b`.
+    Bin(BinOp, Box<Expr>, Box<Expr>),
+    /// `f(args...)`.
+    Call(Func, Vec<Expr>),
+}
+
+impl Expr {
+    /// Whether the expression mentions `time`.
+    pub fn uses_time(&self) -> bool {
+        match &self.kind {
+            ExprKind::Num(_) => false,
+            ExprKind::Time => true,
+            ExprKind::Neg(e) => e.uses_time(),
+            ExprKind::Bin(_, a, b) => a.uses_time() || b.uses_time(),
+            ExprKind::Call(_, args) => args.iter().any(Expr::uses_time),
+        }
+    }
+
+    /// Evaluates at `time` in f32, the precision of the shaders.
+    pub fn eval(&self, time: f32) -> f32 {
+        match &self.kind {
+            ExprKind::Num(n) => *n as f32,
+            ExprKind::Time => time,
+            ExprKind::Neg(e) => -e.eval(time),
+            ExprKind::Bin(op, a, b) => op.apply(a.eval(time), b.eval(time)),
+            ExprKind::Call(f, args) => {
+                let vals: Vec<f32> = args.iter().map(|a| a.eval(time)).collect();
+                f.apply(&vals)
+            }
+        }
+    }
+
+    /// The first division whose divisor is a constant zero, for a diagnostic.
+    pub fn constant_division_by_zero(&self) -> Option<Span> {
+        match &self.kind {
+            ExprKind::Num(_) | ExprKind::Time => None,
+            ExprKind::Neg(e) => e.constant_division_by_zero(),
+            ExprKind::Bin(op, a, b) => a.constant_division_by_zero().or_else(|| b.constant_division_by_zero()).or_else(|| {
+                (*op == BinOp::Div && !b.uses_time() && b.eval(0.0) == 0.0).then_some(b.span)
+            }),
+            ExprKind::Call(f, args) => args.iter().find_map(Expr::constant_division_by_zero).or_else(|| {
+                (*f == Func::Mod && !args[1].uses_time() && args[1].eval(0.0) == 0.0).then(|| args[1].span)
+            }),
+        }
+    }
+}
+
+/// Parses `text`, whose first character is at byte `base` of the scene file.
+pub fn parse(text: &str, base: usize) -> Result<Expr, Diagnostic> {
+    let mut p = ExprParser { text, pos: 0, base, depth: 0 };
+    p.skip_ws();
+    if p.pos >= text.len() {
+        return Err(p.error(0, text.len().max(1), "empty expression").with_help("write a number or an expression such as \"sin(time)\""));
+    }
+    let e = p.sum()?;
+    p.skip_ws();
+    if p.pos < text.len() {
+        let c = text[p.pos..].chars().next().expect("not at end");
+        return Err(p
+            .error(p.pos, p.pos + c.len_utf8(), format!("unexpected `{c}` in expression"))
+            .with_label("expected an operator (+ - * /) or the end of the expression"));
+    }
+    Ok(e)
+}
+
+/// How deeply parentheses and calls may nest inside one expression.
+const MAX_EXPR_DEPTH: usize = 64;
+
+struct ExprParser<'a> {
+    text: &'a str,
+    pos: usize,
+    base: usize,
+    depth: usize,
+}
+
+impl ExprParser<'_> {
+    fn span(&self, start: usize, end: usize) -> Span {
+        Span::new(self.base + start, self.base + end)
+    }
+
+    fn error(&self, start: usize, end: usize, msg: impl Into<String>) -> Diagnostic {
+        Diagnostic::new(ErrorKind::Expression, self.span(start, end), msg)
+    }
+
+    fn skip_ws(&mut self) {
+        while self.text[self.pos..].starts_with(|c: char| c.is_whitespace()) {
+            self.pos += 1;
+        }
+    }
+
+    fn peek(&mut self) -> Option<char> {
+        self.skip_ws();
+        self.text[self.pos..].chars().next()
+    }
+
+    fn sum(&mut self) -> Result<Expr, Diagnostic> {
+        let mut lhs = self.product()?;
+        while let Some(c @ ('+' | '-')) = self.peek() {
+            self.pos += 1;
+            let rhs = self.product()?;
+            let op = if c == '+' { BinOp::Add } else { BinOp::Sub };
+            let span = lhs.span.join(rhs.span);
+            lhs = Expr { kind: ExprKind::Bin(op, Box::new(lhs), Box::new(rhs)), span };
+        }
+        Ok(lhs)
+    }
+
+    fn product(&mut self) -> Result<Expr, Diagnostic> {
+        let mut lhs = self.unary()?;
+        while let Some(c @ ('*' | '/')) = self.peek() {
+            self.pos += 1;
+            let rhs = self.unary()?;
+            let op = if c == '*' { BinOp::Mul } else { BinOp::Div };
+            let span = lhs.span.join(rhs.span);
+            lhs = Expr { kind: ExprKind::Bin(op, Box::new(lhs), Box::new(rhs)), span };
+        }
+        Ok(lhs)
+    }
+
+    fn unary(&mut self) -> Result<Expr, Diagnostic> {
+        if self.peek() == Some('-') {
+            let start = self.pos;
+            self.pos += 1;
+            self.nest(start)?;
+            let e = self.unary()?;
+            self.depth -= 1;
+            let span = self.span(start, start + 1).join(e.span);
+            return Ok(Expr { kind: ExprKind::Neg(Box::new(e)), span });
+        }
+        if self.peek() == Some('+') {
+            self.pos += 1;
+            return self.unary();
+        }
+        self.atom()
+    }
+
+    fn nest(&mut self, at: usize) -> Result<(), Diagnostic> {
+        self.depth += 1;
+        if self.depth > MAX_EXPR_DEPTH {
+            return Err(self.error(at, at + 1, format!("expression nested deeper than {MAX_EXPR_DEPTH} levels")));
+        }
+        Ok(())
+    }
+
+    fn atom(&mut self) -> Result<Expr, Diagnostic> {
+        let start = self.pos;
+        let Some(c) = self.peek() else {
+            let end = self.text.len();
+            return Err(self.error(end.saturating_sub(1), end, "the expression ends too early").with_label("expected a number, a name or `(` after this"));
+        };
+        let start = start.max(self.pos);
+        if c == '(' {
+            self.pos += 1;
+            self.nest(start)?;
+            let inner = self.sum()?;
+            self.depth -= 1;
+            if self.peek() != Some(')') {
+                return Err(self.error(start, start + 1, "unclosed `(` in expression").with_label("this `(` has no matching `)`"));
+            }
+            self.pos += 1;
+            return Ok(Expr { kind: inner.kind, span: self.span(start, self.pos) });
+        }
+        if c.is_ascii_digit() || c == '.' {
+            let rest = &self.text[start..];
+            let mut len = rest.find(|c: char| !(c.is_ascii_digit() || c == '.')).unwrap_or(rest.len());
+            // An exponent such as 1e-3.
+            if rest[len..].starts_with(['e', 'E']) {
+                let after = &rest[len + 1..];
+                let sign = usize::from(after.starts_with(['+', '-']));
+                let digits = after[sign..].find(|c: char| !c.is_ascii_digit()).unwrap_or(after.len() - sign);
+                if digits > 0 {
+                    len += 1 + sign + digits;
+                }
+            }
+            let lit = &rest[..len];
+            self.pos = start + len;
+            return match lit.parse::<f64>() {
+                Ok(v) if v.is_finite() && v <= f32::MAX as f64 => Ok(Expr { kind: ExprKind::Num(v), span: self.span(start, self.pos) }),
+                Ok(_) => Err(self.error(start, self.pos, format!("`{lit}` is too large for a 32-bit float"))),
+                Err(_) => Err(self.error(start, self.pos, format!("`{lit}` is not a valid number"))),
+            };
+        }
+        if c.is_alphabetic() || c == '_' {
+            let rest = &self.text[start..];
+            let len = rest.find(|c: char| !(c.is_alphanumeric() || c == '_')).unwrap_or(rest.len());
+            let name = &rest[..len];
+            self.pos = start + len;
+            let name_span = (start, self.pos);
+            if self.peek() == Some('(') {
+                let open = self.pos;
+                self.pos += 1;
+                let Some(func) = Func::from_name(name) else {
+                    let names: Vec<&str> = Func::ALL.iter().map(|f| f.name()).collect();
+                    let mut d = self.error(name_span.0, name_span.1, format!("unknown function `{name}`")).with_label("not a built-in function");
+                    d = match did_you_mean(name, &names) {
+                        Some(s) => d.with_help(format!("did you mean `{s}`?")),
+                        None => d.with_help(format!("the functions are {}", names.join(", "))),
+                    };
+                    return Err(d);
+                };
+                self.nest(open)?;
+                let mut args = vec![];
+                if self.peek() != Some(')') {
+                    loop {
+                        args.push(self.sum()?);
+                        match self.peek() {
+                            Some(',') => self.pos += 1,
+                            Some(')') => break,
+                            _ => {
+                                let at = self.pos.min(self.text.len().saturating_sub(1));
+                                return Err(self.error(open, open + 1, format!("unclosed `(` in the call to `{name}`"))
+                                    .with_label(format!("expected `,` or `)` (at offset {at} of the expression)")));
+                            }
+                        }
+                    }
+                }
+                self.pos += 1;
+                self.depth -= 1;
+                let span = self.span(start, self.pos);
+                if args.len() != func.arity() {
+                    let n = func.arity();
+                    return Err(Diagnostic::new(
+                        ErrorKind::Expression,
+                        span,
+                        format!("`{name}` takes {n} argument{}, found {}", if n == 1 { "" } else { "s" }, args.len()),
+                    )
+                    .with_label(format!("expected {n}")));
+                }
+                return Ok(Expr { kind: ExprKind::Call(func, args), span });
+            }
+            let span = self.span(name_span.0, name_span.1);
+            let kind = match name {
+                "time" | "t" => ExprKind::Time,
+                "pi" | "PI" => ExprKind::Num(std::f64::consts::PI),
+                "tau" | "TAU" => ExprKind::Num(std::f64::consts::TAU),
+                _ => {
+                    let mut d = Diagnostic::new(ErrorKind::Expression, span, format!("unknown variable `{name}`")).with_label("expressions know `time`, `pi` and `tau`");
+                    if Func::from_name(name).is_some() {
+                        d = d.with_help(format!("`{name}` is a function: call it as `{name}(...)`"));
+                    } else if let Some(s) = did_you_mean(name, &["time", "pi", "tau"]) {
+                        d = d.with_help(format!("did you mean `{s}`?"));
+                    }
+                    return Err(d);
+                }
+            };
+            return Ok(Expr { kind, span });
+        }
+        Err(self
+            .error(start, start + c.len_utf8(), format!("unexpected `{c}` in expression"))
+            .with_label("expected a number, `time`, `pi`, a function call or `(`"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn value(src: &str, time: f32) -> f32 {
+        parse(src, 0).unwrap().eval(time)
+    }
+
+    fn error_at(src: &str) -> (usize, String) {
+        let d = parse(src, 10).unwrap_err();
+        (d.span.start - 10, d.message)
+    }
+
+    #[test]
+    fn evaluates_with_usual_precedence() {
+        assert_eq!(value("1 + 2 * 3", 0.0), 7.0);
+        assert_eq!(value("(1 + 2) * 3", 0.0), 9.0);
+        assert_eq!(value("-2 * -3", 0.0), 6.0);
+        assert_eq!(value("8 / 2 / 2", 0.0), 2.0);
+        assert_eq!(value("mod(-1, 3)", 0.0), 2.0);
+        assert_eq!(value("clamp(5, 0, 1) + max(1, 2)", 0.0), 3.0);
+        assert_eq!(value("1e-1 * 10", 0.0), 1.0);
+        assert!((value("sin(time) * pi", 0.5) - 0.5f32.sin() * std::f32::consts::PI).abs() < 1e-6);
+    }
+
+    #[test]
+    fn errors_point_inside_the_string() {
+        assert_eq!(error_at("sin(time").0, 3);
+        assert_eq!(error_at("1 + foo").0, 4);
+        assert_eq!(error_at("sine(1)").0, 0);
+        assert_eq!(error_at("min(1)").0, 0);
+        assert_eq!(error_at("1 + * 2").0, 4);
+        assert_eq!(error_at("2 3").0, 2);
+        assert!(error_at("sine(1)").1.contains("unknown function"));
+        assert!(error_at("min(1)").1.contains("takes 2 arguments"));
+    }
+
+    #[test]
+    fn finds_constant_division_by_zero() {
+        let e = parse("1 / (2 - 2)", 0).unwrap();
+        assert_eq!(e.constant_division_by_zero(), Some(Span::new(4, 11)));
+        assert_eq!(parse("1 / sin(time)", 0).unwrap().constant_division_by_zero(), None);
+    }
+}
