@@ -1,1 +1,21 @@
-//! sdfc-ir
+//! sdfc's intermediate representation: the SDF expression DAG lowered from a scene, its
+//! passes (folding, identity removal, transform merging, flattening, sharing, bounds,
+//! Lipschitz correction) and the CPU evaluator. It knows nothing of text formats or shaders.
+
+pub mod bounds;
+pub mod eval;
+pub mod expr;
+pub mod lipschitz;
+mod lower;
+pub mod node;
+pub mod passes;
+mod program;
+pub mod visit;
+
+pub use lower::{DEFAULT_LIGHT, Options, lower};
+pub use program::*;
+
+/// Lowers a loaded scene with the default (optimising) options.
+pub fn compile(loaded: &sdfc_scene::Loaded) -> Result<Program, sdfc_scene::Diagnostic> {
+    lower(&loaded.scene, &loaded.path, &loaded.source, &loaded.name(), Options::default())
+}

@@ -1,0 +1,355 @@
+//! The CPU evaluator: distance and surface at a point and time, from the same folded IR the
+//! shaders are generated from. Every formula here has a twin in `shaders/prelude.*`.
+
+use glam::{Vec2, Vec3, Vec3Swizzles};
+
+use crate::expr::{E, V3};
+use crate::node::{N, Node};
+use crate::program::{Program, Texture};
+
+/// The values of every expression at one time, so evaluation is a table lookup.
+pub struct Frame<'a> {
+    program: &'a Program,
+    values: Vec<f32>,
+}
+
+/// Shading inputs at a surface point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Surface {
+    /// Albedo after texturing.
+    pub albedo: Vec3,
+    /// Ambient coefficient.
+    pub ambient: f32,
+    /// Diffuse coefficient.
+    pub diffuse: f32,
+    /// Specular coefficient.
+    pub specular: f32,
+    /// Specular exponent.
+    pub shininess: f32,
+}
+
+impl Surface {
+    fn mix(a: Surface, b: Surface, t: f32) -> Surface {
+        Surface {
+            albedo: a.albedo.lerp(b.albedo, t),
+            ambient: a.ambient + (b.ambient - a.ambient) * t,
+            diffuse: a.diffuse + (b.diffuse - a.diffuse) * t,
+            specular: a.specular + (b.specular - a.specular) * t,
+            shininess: a.shininess + (b.shininess - a.shininess) * t,
+        }
+    }
+}
+
+/// A distance together with the surface that produces it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    /// Signed distance bound.
+    pub d: f32,
+    /// Material at the point.
+    pub surface: Surface,
+}
+
+impl<'a> Frame<'a> {
+    /// Evaluates every expression of `program` at `time`.
+    pub fn new(program: &'a Program, time: f32) -> Self {
+        let n = program.pool_len();
+        let mut values = Vec::with_capacity(n);
+        for i in 0..n {
+            // Children precede parents in the pool, so one forward sweep suffices.
+            values.push(program.pool.eval_with(E(i as u32), time, &values));
+        }
+        Frame { program, values }
+    }
+
+    fn e(&self, e: E) -> f32 {
+        self.values[e.0 as usize]
+    }
+
+    fn v(&self, v: V3) -> Vec3 {
+        Vec3::new(self.e(v[0]), self.e(v[1]), self.e(v[2]))
+    }
+
+    /// The scene's distance at `p`.
+    pub fn distance(&self, p: Vec3) -> f32 {
+        self.distance_of(self.program.root, p)
+    }
+
+    /// Node `n`'s distance at local point `p`.
+    pub fn distance_of(&self, n: N, p: Vec3) -> f32 {
+        let node = self.program.graph.node(n);
+        match node {
+            Node::Union(c) => c.iter().map(|&c| self.distance_of(c, p)).fold(f32::INFINITY, f32::min),
+            Node::Intersection(c) => c.iter().map(|&c| self.distance_of(c, p)).fold(f32::NEG_INFINITY, f32::max),
+            Node::Difference(c) => {
+                let first = self.distance_of(c[0], p);
+                c[1..].iter().fold(first, |a, &b| a.max(-self.distance_of(b, p)))
+            }
+            Node::SmoothUnion { k, children } => {
+                let k = self.e(*k);
+                let first = self.distance_of(children[0], p);
+                children[1..].iter().fold(first, |a, &b| smooth_union(a, self.distance_of(b, p), k).0)
+            }
+            Node::SmoothIntersection { k, children } => {
+                let k = self.e(*k);
+                let first = self.distance_of(children[0], p);
+                children[1..].iter().fold(first, |a, &b| -smooth_union(-a, -self.distance_of(b, p), k).0)
+            }
+            Node::SmoothDifference { k, children } => {
+                let k = self.e(*k);
+                let first = self.distance_of(children[0], p);
+                children[1..].iter().fold(first, |a, &b| -smooth_union(-a, self.distance_of(b, p), k).0)
+            }
+            _ => {
+                if let Some(d) = self.leaf(node, p) {
+                    return d;
+                }
+                let (q, child) = self.space(node, p).expect("non-leaf nodes map space");
+                self.post(node, p, self.distance_of(child, q))
+            }
+        }
+    }
+
+    /// Distance of a primitive.
+    fn leaf(&self, node: &Node, p: Vec3) -> Option<f32> {
+        Some(match *node {
+            Node::Sphere { r } => p.length() - self.e(r),
+            Node::Box { h } => sd_box(p, self.v(h)),
+            Node::CheapBox { h } => {
+                let q = p.abs() - self.v(h);
+                q.x.max(q.y).max(q.z)
+            }
+            Node::RoundBox { h, r } => {
+                let r = self.e(r);
+                sd_box(p, self.v(h) - Vec3::splat(r)) - r
+            }
+            Node::Plane { n, d } => p.dot(self.v(n)) - self.e(d),
+            Node::Torus { major, minor, axis } => {
+                let q = axis_frame(p, axis);
+                Vec2::new(q.xz().length() - self.e(major), q.y).length() - self.e(minor)
+            }
+            Node::Cylinder { r, h, axis } => {
+                let q = axis_frame(p, axis);
+                let d = Vec2::new(q.xz().length(), q.y).abs() - Vec2::new(self.e(r), self.e(h));
+                d.x.max(d.y).min(0.0) + d.max(Vec2::ZERO).length()
+            }
+            Node::Capsule { r, h, axis } => {
+                let mut q = axis_frame(p, axis);
+                let h = self.e(h);
+                q.y -= q.y.clamp(-h, h);
+                q.length() - self.e(r)
+            }
+            Node::Ellipsoid { radii } => {
+                let r = self.v(radii);
+                ((p / r).length() - 1.0) * r.min_element()
+            }
+            _ => return None,
+        })
+    }
+
+    /// For nodes with one child: the point the child sees.
+    fn space(&self, node: &Node, p: Vec3) -> Option<(Vec3, N)> {
+        Some(match *node {
+            Node::Transform { m, t, child } => {
+                let m = m.map(|e| self.e(e));
+                let q = Vec3::new(
+                    m[0] * p.x + m[1] * p.y + m[2] * p.z,
+                    m[3] * p.x + m[4] * p.y + m[5] * p.z,
+                    m[6] * p.x + m[7] * p.y + m[8] * p.z,
+                ) + self.v(t);
+                (q, child)
+            }
+            Node::Scale { s, child } => (p / self.e(s), child),
+            Node::Stretch { s, child } => (p / self.v(s), child),
+            Node::Repeat { period, child } => {
+                let s = self.v(period);
+                let q = Vec3::from(std::array::from_fn::<f32, 3, _>(|i| if s[i] > 0.0 { p[i] - s[i] * (p[i] / s[i]).round() } else { p[i] }));
+                (q, child)
+            }
+            Node::RepeatLimited { period, count, child } => {
+                let s = self.v(period);
+                let q = Vec3::from(std::array::from_fn::<f32, 3, _>(|i| {
+                    let c = (count[i] as f32 - 1.0) * 0.5;
+                    if count[i] > 1 {
+                        let id = (p[i] / s[i] + c).round().clamp(0.0, count[i] as f32 - 1.0);
+                        p[i] - s[i] * (id - c)
+                    } else {
+                        p[i]
+                    }
+                }));
+                (q, child)
+            }
+            Node::Mirror { axes, child } => (Vec3::from(std::array::from_fn::<f32, 3, _>(|i| if axes[i] { p[i].abs() } else { p[i] })), child),
+            Node::Twist { axis, rate, curve, child } => {
+                let a = axis as usize;
+                let u = p[a];
+                let angle = self.e(rate) * u + self.e(curve) * u * u;
+                (rotate_across(p, a, angle), child)
+            }
+            Node::Taper { axis, base, rate, child } => {
+                let a = axis as usize;
+                let f = self.e(base) + self.e(rate) * p[a];
+                let mut q = p * f;
+                q[a] = p[a];
+                (q, child)
+            }
+            Node::Bend { rate, child } => {
+                let angle = self.e(rate) * p.x;
+                let (s, c) = angle.sin_cos();
+                (Vec3::new(c * p.x - s * p.y, s * p.x + c * p.y, p.z), child)
+            }
+            Node::Round { child, .. }
+            | Node::Onion { child, .. }
+            | Node::Lipschitz { child, .. }
+            | Node::Guard { child, .. }
+            | Node::Paint { child, .. }
+            | Node::Def { child, .. } => (p, child),
+            _ => return None,
+        })
+    }
+
+    /// For nodes with one child: the node's distance from the child's.
+    fn post(&self, node: &Node, p: Vec3, d: f32) -> f32 {
+        match *node {
+            Node::Scale { s, .. } => d * self.e(s),
+            Node::Stretch { s, .. } => d * self.v(s).min_element(),
+            Node::Round { r, .. } => d - self.e(r),
+            Node::Onion { t, .. } => d.abs() - self.e(t),
+            Node::Lipschitz { divisor, .. } => d / f32::from_bits(divisor),
+            Node::Guard { lo, hi, pad, .. } => {
+                let (lo, hi) = (Vec3::from(lo.map(f32::from_bits)), Vec3::from(hi.map(f32::from_bits)));
+                guard(p, lo, hi, f32::from_bits(pad), d)
+            }
+            _ => d,
+        }
+    }
+
+    /// The scene's distance and surface at world point `p`.
+    pub fn sample(&self, p: Vec3) -> Sample {
+        self.sample_of(self.program.root, p, p, 0)
+    }
+
+    /// Node `n`'s distance and surface; `world` is the unwarped point textures use.
+    pub fn sample_of(&self, n: N, p: Vec3, world: Vec3, material: u32) -> Sample {
+        let node = self.program.graph.node(n);
+        match node {
+            Node::Paint { material, child } => self.sample_of(*child, p, world, *material),
+            Node::Union(c) => {
+                let mut best = self.sample_of(c[0], p, world, material);
+                for &c in &c[1..] {
+                    let s = self.sample_of(c, p, world, material);
+                    if s.d < best.d {
+                        best = s;
+                    }
+                }
+                best
+            }
+            Node::Intersection(c) => {
+                let mut best = self.sample_of(c[0], p, world, material);
+                for &c in &c[1..] {
+                    let s = self.sample_of(c, p, world, material);
+                    if s.d > best.d {
+                        best = s;
+                    }
+                }
+                best
+            }
+            Node::Difference(c) => {
+                let mut best = self.sample_of(c[0], p, world, material);
+                for &c in &c[1..] {
+                    let s = self.sample_of(c, p, world, material);
+                    if -s.d > best.d {
+                        best = Sample { d: -s.d, surface: s.surface };
+                    }
+                }
+                best
+            }
+            Node::SmoothUnion { k, children } | Node::SmoothIntersection { k, children } | Node::SmoothDifference { k, children } => {
+                let k = self.e(*k);
+                let (sa, sb) = match node {
+                    Node::SmoothUnion { .. } => (1.0, 1.0),
+                    Node::SmoothIntersection { .. } => (-1.0, -1.0),
+                    _ => (-1.0, 1.0),
+                };
+                let mut acc = self.sample_of(children[0], p, world, material);
+                for &c in &children[1..] {
+                    let b = self.sample_of(c, p, world, material);
+                    let (d, h) = smooth_union(sa * acc.d, sb * b.d, k);
+                    acc = Sample { d: sa * d, surface: Surface::mix(b.surface, acc.surface, h) };
+                }
+                acc
+            }
+            _ => {
+                if let Some(d) = self.leaf(node, p) {
+                    return Sample { d, surface: self.surface(material, world) };
+                }
+                let (q, child) = self.space(node, p).expect("non-leaf nodes map space");
+                let s = self.sample_of(child, q, world, material);
+                Sample { d: self.post(node, p, s.d), surface: s.surface }
+            }
+        }
+    }
+
+    /// Material `m`'s surface at world point `p`, its texture applied.
+    pub fn surface(&self, m: u32, p: Vec3) -> Surface {
+        let mat = &self.program.materials[m as usize];
+        let albedo = match &mat.texture {
+            None => Vec3::from(mat.color),
+            Some(Texture::DistanceBands { def, from, to, period, every, width, line }) => {
+                let d = self.distance_of(self.program.defs[*def].node, p);
+                bands(d, Vec3::from(*from), Vec3::from(*to), *period, *every, *width, Vec3::from(*line))
+            }
+            Some(Texture::Checker { size, other }) => {
+                let c = (p / *size).floor();
+                if (c.x + c.y + c.z).rem_euclid(2.0) < 0.5 { Vec3::from(mat.color) } else { Vec3::from(*other) }
+            }
+        };
+        Surface { albedo, ambient: mat.ambient, diffuse: mat.diffuse, specular: mat.specular, shininess: mat.shininess }
+    }
+}
+
+/// The exact box distance.
+pub fn sd_box(p: Vec3, h: Vec3) -> f32 {
+    let q = p.abs() - h;
+    q.max(Vec3::ZERO).length() + q.x.max(q.y).max(q.z).min(0.0)
+}
+
+/// Polynomial smooth minimum and its blend factor (1 = all `a`).
+pub fn smooth_union(a: f32, b: f32, k: f32) -> (f32, f32) {
+    if k <= 0.0 {
+        return if a < b { (a, 1.0) } else { (b, 0.0) };
+    }
+    let h = (0.5 + 0.5 * (b - a) / k).clamp(0.0, 1.0);
+    (b + (a - b) * h - k * h * (1.0 - h), h)
+}
+
+/// Reorders `p` so the primitive's axis becomes y (the identity for y).
+pub fn axis_frame(p: Vec3, axis: u8) -> Vec3 {
+    match axis {
+        0 => p.yxz(),
+        2 => p.xzy(),
+        _ => p,
+    }
+}
+
+/// Rotates the two coordinates across axis `a` by `angle`.
+pub fn rotate_across(p: Vec3, a: usize, angle: f32) -> Vec3 {
+    let (i, j) = ((a + 1) % 3, (a + 2) % 3);
+    let (s, c) = angle.sin_cos();
+    let mut q = p;
+    q[i] = c * p[i] - s * p[j];
+    q[j] = s * p[i] + c * p[j];
+    q
+}
+
+/// The guard `max(b, min(d, 2 pad - b))`, `b` the distance to the box `lo..hi`.
+pub fn guard(p: Vec3, lo: Vec3, hi: Vec3, pad: f32, d: f32) -> f32 {
+    let centre = (lo + hi) * 0.5;
+    let b = sd_box(p - centre, (hi - lo) * 0.5);
+    b.max(d.min(2.0 * pad - b))
+}
+
+/// Task 3's band colour at distance `d`.
+pub fn bands(d: f32, from: Vec3, to: Vec3, period: f32, every: f32, width: f32, line: Vec3) -> Vec3 {
+    let m = |x: f32, y: f32| x - y * (x / y).floor();
+    if m(d, every) < width { line } else { from.lerp(to, m(d, period) / period) }
+}

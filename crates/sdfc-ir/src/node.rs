@@ -1,0 +1,175 @@
+//! SDF nodes as a hash-consed DAG: identical subtrees are one node, so a definition used many
+//! times is computed by one function.
+
+use std::collections::HashMap;
+
+use crate::expr::{E, V3};
+
+/// A node's index in its [`Graph`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct N(pub u32);
+
+/// One SDF node. Points are in the node's local frame; children see the frame it maps to.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub enum Node {
+    /// Sphere of radius `r`.
+    Sphere { r: E },
+    /// Exact box of half-extents `h`.
+    Box { h: V3 },
+    /// The tick's non-linear box `max(|p| - h)`.
+    CheapBox { h: V3 },
+    /// Box of outer half-extents `h` with edges rounded by `r`.
+    RoundBox { h: V3, r: E },
+    /// `dot(p, n) - d`, `n` of unit length.
+    Plane { n: V3, d: E },
+    /// Torus around `axis` (0 = x, 1 = y, 2 = z).
+    Torus { major: E, minor: E, axis: u8 },
+    /// Capped cylinder along `axis`.
+    Cylinder { r: E, h: E, axis: u8 },
+    /// Capsule along `axis`.
+    Capsule { r: E, h: E, axis: u8 },
+    /// Ellipsoid bound `(|p / radii| - 1) * min(radii)`.
+    Ellipsoid { radii: V3 },
+    /// Rigid motion: the child sees `m * p + t` (`m` row-major and orthonormal).
+    Transform { m: [E; 9], t: V3, child: N },
+    /// Uniform scale: `s * f(p / s)`.
+    Scale { s: E, child: N },
+    /// Per-axis scale with its Lipschitz correction: `f(p / s) * min(s)`.
+    Stretch { s: V3, child: N },
+    /// Minimum of the children.
+    Union(Vec<N>),
+    /// Maximum of the children.
+    Intersection(Vec<N>),
+    /// The first child minus the rest.
+    Difference(Vec<N>),
+    /// Polynomial smooth minimum with radius `k`.
+    SmoothUnion { k: E, children: Vec<N> },
+    /// Polynomial smooth maximum with radius `k`.
+    SmoothIntersection { k: E, children: Vec<N> },
+    /// Smooth subtraction with radius `k`.
+    SmoothDifference { k: E, children: Vec<N> },
+    /// `f(p) - r`.
+    Round { r: E, child: N },
+    /// `|f(p)| - t`.
+    Onion { t: E, child: N },
+    /// Infinite repetition; a zero period leaves that axis alone.
+    Repeat { period: V3, child: N },
+    /// Repetition with `count` copies per axis, centred.
+    RepeatLimited { period: V3, count: [u32; 3], child: N },
+    /// Folds the sign of the marked axes.
+    Mirror { axes: [bool; 3], child: N },
+    /// Rotation about `axis` by `rate * u + curve * u²` radians, u the coordinate on the axis.
+    Twist { axis: u8, rate: E, curve: E, child: N },
+    /// The coordinates across `axis` are multiplied by `base + rate * u`.
+    Taper { axis: u8, base: E, rate: E, child: N },
+    /// Rotation in the xy plane by `rate * x` radians.
+    Bend { rate: E, child: N },
+    /// `f(p) / divisor`: the compiler's Lipschitz correction (stored as bits).
+    Lipschitz { divisor: u32, child: N },
+    /// `max(b, min(f, 2 pad - b))` with `b` the distance to the box `lo..hi`: keeps a corrected
+    /// warp a valid bound far from the box, where its correction does not hold.
+    Guard { lo: [u32; 3], hi: [u32; 3], pad: u32, child: N },
+    /// Gives the subtree material `material` (an index into the program's materials).
+    Paint { material: u32, child: N },
+    /// The body of definition `def` (an index into the program's definitions).
+    Def { def: u32, child: N },
+}
+
+impl Node {
+    /// The child nodes, in order.
+    pub fn children(&self) -> Vec<N> {
+        match self {
+            Node::Transform { child, .. }
+            | Node::Scale { child, .. }
+            | Node::Stretch { child, .. }
+            | Node::Round { child, .. }
+            | Node::Onion { child, .. }
+            | Node::Repeat { child, .. }
+            | Node::RepeatLimited { child, .. }
+            | Node::Mirror { child, .. }
+            | Node::Twist { child, .. }
+            | Node::Taper { child, .. }
+            | Node::Bend { child, .. }
+            | Node::Lipschitz { child, .. }
+            | Node::Guard { child, .. }
+            | Node::Paint { child, .. }
+            | Node::Def { child, .. } => vec![*child],
+            Node::Union(c) | Node::Intersection(c) | Node::Difference(c) => c.clone(),
+            Node::SmoothUnion { children, .. } | Node::SmoothIntersection { children, .. } | Node::SmoothDifference { children, .. } => {
+                children.clone()
+            }
+            _ => vec![],
+        }
+    }
+
+    /// A short name for comments and listings.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Node::Sphere { .. } => "sphere",
+            Node::Box { .. } => "box",
+            Node::CheapBox { .. } => "cheap box",
+            Node::RoundBox { .. } => "round box",
+            Node::Plane { .. } => "plane",
+            Node::Torus { .. } => "torus",
+            Node::Cylinder { .. } => "cylinder",
+            Node::Capsule { .. } => "capsule",
+            Node::Ellipsoid { .. } => "ellipsoid",
+            Node::Transform { .. } => "transform",
+            Node::Scale { .. } => "scale",
+            Node::Stretch { .. } => "stretch",
+            Node::Union(_) => "union",
+            Node::Intersection(_) => "intersection",
+            Node::Difference(_) => "difference",
+            Node::SmoothUnion { .. } => "smooth union",
+            Node::SmoothIntersection { .. } => "smooth intersection",
+            Node::SmoothDifference { .. } => "smooth difference",
+            Node::Round { .. } => "round",
+            Node::Onion { .. } => "onion",
+            Node::Repeat { .. } => "repeat",
+            Node::RepeatLimited { .. } => "limited repeat",
+            Node::Mirror { .. } => "mirror",
+            Node::Twist { .. } => "twist",
+            Node::Taper { .. } => "taper",
+            Node::Bend { .. } => "bend",
+            Node::Lipschitz { .. } => "Lipschitz correction",
+            Node::Guard { .. } => "bound guard",
+            Node::Paint { .. } => "material",
+            Node::Def { .. } => "definition",
+        }
+    }
+}
+
+/// All nodes of a program, each distinct node stored once.
+#[derive(Debug, Clone, Default)]
+pub struct Graph {
+    nodes: Vec<Node>,
+    index: HashMap<Node, N>,
+}
+
+impl Graph {
+    /// The node behind `n`.
+    pub fn node(&self, n: N) -> &Node {
+        &self.nodes[n.0 as usize]
+    }
+
+    /// Stores `node`, or finds the identical one already stored.
+    pub fn intern(&mut self, node: Node) -> N {
+        if let Some(&n) = self.index.get(&node) {
+            return n;
+        }
+        let n = N(self.nodes.len() as u32);
+        self.nodes.push(node.clone());
+        self.index.insert(node, n);
+        n
+    }
+
+    /// How many distinct nodes there are.
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// Whether the graph is empty.
+    pub fn is_empty(&self) -> bool {
+        self.nodes.is_empty()
+    }
+}

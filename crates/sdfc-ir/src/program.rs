@@ -1,0 +1,222 @@
+//! The compiled scene: the folded node DAG plus everything the renderer needs.
+
+use crate::expr::ExprPool;
+use crate::node::{Graph, N};
+
+/// A scene lowered to IR, folded and Lipschitz-corrected.
+#[derive(Debug, Clone)]
+pub struct Program {
+    /// The scene's display name.
+    pub name: String,
+    /// The file it came from, for comments in generated code.
+    pub source_path: String,
+    /// Every scalar expression.
+    pub pool: ExprPool,
+    /// Every SDF node.
+    pub graph: Graph,
+    /// The rendered shape.
+    pub root: N,
+    /// Named definitions, in file order; each is a `Node::Def` in the graph.
+    pub defs: Vec<Definition>,
+    /// Materials; index 0 is the default material.
+    pub materials: Vec<Material>,
+    /// The lights.
+    pub lights: Vec<Light>,
+    /// Named cameras, the presets first.
+    pub cameras: Vec<(String, Camera)>,
+    /// Index into `cameras` of the screenshot camera.
+    pub screenshot_camera: usize,
+    /// What rays that miss see.
+    pub background: Background,
+    /// March settings.
+    pub settings: Settings,
+    /// Where each node came from, for comments: the RON construct and its line.
+    pub origins: std::collections::HashMap<N, Origin>,
+}
+
+/// Where an IR node was written in the scene file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Origin {
+    /// The RON variant, e.g. `Translate`.
+    pub kind: &'static str,
+    /// 1-based line.
+    pub line: usize,
+}
+
+/// A named definition.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Definition {
+    /// Its name in the scene file.
+    pub name: String,
+    /// Its `Node::Def` node.
+    pub node: N,
+}
+
+/// A constant material.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Material {
+    /// Its name (`default` for index 0).
+    pub name: String,
+    /// Albedo.
+    pub color: [f32; 3],
+    /// Ambient coefficient.
+    pub ambient: f32,
+    /// Diffuse coefficient.
+    pub diffuse: f32,
+    /// Specular coefficient.
+    pub specular: f32,
+    /// Specular exponent.
+    pub shininess: f32,
+    /// A procedural albedo, replacing `color`.
+    pub texture: Option<Texture>,
+}
+
+/// A procedural texture.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Texture {
+    /// Bands of colour by the distance to a definition.
+    DistanceBands {
+        /// The definition's index in `Program::defs`.
+        def: usize,
+        /// Colour at the start of a band.
+        from: [f32; 3],
+        /// Colour at the end of a band.
+        to: [f32; 3],
+        /// Band width.
+        period: f32,
+        /// Line spacing.
+        every: f32,
+        /// Line width.
+        width: f32,
+        /// Line colour.
+        line: [f32; 3],
+    },
+    /// A 3D checkerboard.
+    Checker {
+        /// Cell edge.
+        size: f32,
+        /// The second colour.
+        other: [f32; 3],
+    },
+}
+
+/// A constant light.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Light {
+    /// Its shape.
+    pub kind: LightKind,
+    /// Colour times intensity.
+    pub color: [f32; 3],
+    /// How it is blocked.
+    pub shadow: Shadow,
+}
+
+/// Where light comes from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum LightKind {
+    /// A point.
+    Point {
+        /// Its position.
+        position: [f32; 3],
+    },
+    /// A cone from a point.
+    Spot {
+        /// Its position.
+        position: [f32; 3],
+        /// Unit direction it shines in.
+        direction: [f32; 3],
+        /// Cosine of the cone's half-angle.
+        cos_outer: f32,
+        /// Cosine where the soft edge ends inside the cone.
+        cos_inner: f32,
+    },
+    /// Parallel light.
+    Directional {
+        /// Unit direction the light travels in.
+        direction: [f32; 3],
+    },
+}
+
+/// Shadow mode of a light.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Shadow {
+    /// Unshadowed.
+    None,
+    /// Lit or not.
+    Hard,
+    /// Penumbra of sharpness `k`.
+    Soft {
+        /// Sharpness.
+        k: f32,
+        /// The 2018 variant.
+        improved: bool,
+    },
+}
+
+/// A camera: look-at with world up +Y and a vertical field of view.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Camera {
+    /// The eye.
+    pub position: [f32; 3],
+    /// The point looked at.
+    pub target: [f32; 3],
+    /// Vertical field of view, radians.
+    pub fov_y: f32,
+}
+
+/// The background.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Background {
+    /// Procedural cloudy sky.
+    Sky,
+    /// Flat colour.
+    Color([f32; 3]),
+    /// Vertical gradient.
+    Gradient {
+        /// Looking up.
+        top: [f32; 3],
+        /// Looking down.
+        bottom: [f32; 3],
+    },
+}
+
+/// Ray-march settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settings {
+    /// Step limit.
+    pub max_steps: u32,
+    /// Hit threshold.
+    pub epsilon: f32,
+    /// Far limit.
+    pub max_distance: f32,
+}
+
+impl Program {
+    /// The camera called `name`.
+    pub fn camera(&self, name: &str) -> Option<Camera> {
+        self.cameras.iter().find(|(n, _)| n == name).map(|(_, c)| *c)
+    }
+
+    /// Whether anything in the field depends on time.
+    pub fn uses_time(&self) -> bool {
+        let mut seen = std::collections::HashSet::new();
+        let mut stack = vec![self.root];
+        let mut exprs = vec![];
+        while let Some(n) = stack.pop() {
+            if !seen.insert(n) {
+                continue;
+            }
+            let node = self.graph.node(n);
+            crate::visit::exprs_of(node, &mut exprs);
+            stack.extend(node.children());
+        }
+        exprs.iter().any(|&e| self.pool.uses_time(e))
+    }
+}
+
+impl Program {
+    /// How many expressions the program has.
+    pub fn pool_len(&self) -> usize {
+        self.pool.len()
+    }
+}

@@ -1,0 +1,44 @@
+//! Small traversal helpers shared by the passes, the evaluator and code generation.
+
+use crate::expr::E;
+use crate::node::Node;
+
+/// Appends every expression a node uses directly.
+pub fn exprs_of(node: &Node, out: &mut Vec<E>) {
+    match node {
+        Node::Sphere { r } => out.push(*r),
+        Node::Box { h } | Node::CheapBox { h } => out.extend(h),
+        Node::RoundBox { h, r } => {
+            out.extend(h);
+            out.push(*r);
+        }
+        Node::Plane { n, d } => {
+            out.extend(n);
+            out.push(*d);
+        }
+        Node::Torus { major, minor, .. } => out.extend([*major, *minor]),
+        Node::Cylinder { r, h, .. } | Node::Capsule { r, h, .. } => out.extend([*r, *h]),
+        Node::Ellipsoid { radii } => out.extend(radii),
+        Node::Transform { m, t, .. } => {
+            out.extend(m);
+            out.extend(t);
+        }
+        Node::Scale { s, .. } => out.push(*s),
+        Node::Stretch { s, .. } => out.extend(s),
+        Node::SmoothUnion { k, .. } | Node::SmoothIntersection { k, .. } | Node::SmoothDifference { k, .. } => out.push(*k),
+        Node::Round { r, .. } => out.push(*r),
+        Node::Onion { t, .. } => out.push(*t),
+        Node::Repeat { period, .. } | Node::RepeatLimited { period, .. } => out.extend(period),
+        Node::Twist { rate, curve, .. } => out.extend([*rate, *curve]),
+        Node::Taper { base, rate, .. } => out.extend([*base, *rate]),
+        Node::Bend { rate, .. } => out.push(*rate),
+        Node::Union(_)
+        | Node::Intersection(_)
+        | Node::Difference(_)
+        | Node::Mirror { .. }
+        | Node::Lipschitz { .. }
+        | Node::Guard { .. }
+        | Node::Paint { .. }
+        | Node::Def { .. } => {}
+    }
+}
