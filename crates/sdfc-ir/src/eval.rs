@@ -162,7 +162,7 @@ impl<'a> Frame<'a> {
             Node::Stretch { s, child } => (p / self.v(s), child),
             Node::Repeat { period, child } => {
                 let s = self.v(period);
-                let q = Vec3::from(std::array::from_fn::<f32, 3, _>(|i| if s[i] > 0.0 { p[i] - s[i] * (p[i] / s[i]).round() } else { p[i] }));
+                let q = Vec3::from(std::array::from_fn::<f32, 3, _>(|i| if s[i] > 0.0 { p[i] - s[i] * (p[i] / s[i]).round_ties_even() } else { p[i] }));
                 (q, child)
             }
             Node::RepeatLimited { period, count, child } => {
@@ -170,7 +170,7 @@ impl<'a> Frame<'a> {
                 let q = Vec3::from(std::array::from_fn::<f32, 3, _>(|i| {
                     let c = (count[i] as f32 - 1.0) * 0.5;
                     if count[i] > 1 {
-                        let id = (p[i] / s[i] + c).round().clamp(0.0, count[i] as f32 - 1.0);
+                        let id = (p[i] / s[i] + c).round_ties_even().clamp(0.0, count[i] as f32 - 1.0);
                         p[i] - s[i] * (id - c)
                     } else {
                         p[i]

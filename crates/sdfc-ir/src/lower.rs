@@ -193,6 +193,7 @@ impl Lowerer<'_> {
         let body = self.tree(tree)?;
         let index = self.defs.len();
         let node = self.graph.intern(Node::Def { def: index as u32, child: body });
+        self.origins.insert(node, Origin { kind: "definition", line: self.line(tree.span) });
         self.defs.push(Definition { name: name.to_string(), node });
         self.def_index.insert(name.to_string(), index);
         Ok(node)

@@ -63,11 +63,12 @@ impl Checker<'_> {
             );
             return;
         }
-        let (Some(v), Some(rule)) = (s.as_constant(), rule) else { return };
+        let Some(v) = s.as_constant() else { return };
         if !v.is_finite() {
             self.value_error(s.span, format!("`{what}` is not a finite number ({v})"), "evaluates to infinity or NaN".into());
             return;
         }
+        let Some(rule) = rule else { return };
         let (ok, expected) = match rule {
             Rule::Positive => (v > 0.0, "greater than 0".to_string()),
             Rule::NonNegative => (v >= 0.0, "0 or more".to_string()),

@@ -1,0 +1,121 @@
+//! A small typed shader AST: just what generated scene code needs, printed per language.
+
+use sdfc_ir::expr::BinOp;
+
+/// A value type.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ty {
+    /// 32-bit float.
+    F32,
+    /// 32-bit signed integer.
+    I32,
+    /// Two floats.
+    Vec2,
+    /// Three floats.
+    Vec3,
+    /// The prelude's `Sample` struct.
+    Sample,
+}
+
+/// An expression.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Ex {
+    /// A float literal.
+    F(f32),
+    /// An integer literal.
+    I(i32),
+    /// A variable, parameter or constant.
+    Var(String),
+    /// The time uniform.
+    Time,
+    /// `vec3(x, y, z)`.
+    Vec3(Box<[Ex; 3]>),
+    /// A function call.
+    Call(String, Vec<Ex>),
+    /// Arithmetic.
+    Bin(BinOp, Box<Ex>, Box<Ex>),
+    /// Negation.
+    Neg(Box<Ex>),
+    /// A swizzle or struct field: `e.xz`, `s.d`.
+    Member(Box<Ex>, &'static str),
+}
+
+impl Ex {
+    /// A variable.
+    pub fn var(name: impl Into<String>) -> Ex {
+        Ex::Var(name.into())
+    }
+
+    /// A call.
+    pub fn call(name: impl Into<String>, args: Vec<Ex>) -> Ex {
+        Ex::Call(name.into(), args)
+    }
+
+    /// `vec3(x, y, z)`.
+    pub fn vec3(x: Ex, y: Ex, z: Ex) -> Ex {
+        Ex::Vec3(Box::new([x, y, z]))
+    }
+
+    /// `a op b`.
+    pub fn bin(op: BinOp, a: Ex, b: Ex) -> Ex {
+        Ex::Bin(op, Box::new(a), Box::new(b))
+    }
+
+    /// `e.field`.
+    pub fn member(self, field: &'static str) -> Ex {
+        Ex::Member(Box::new(self), field)
+    }
+
+    /// Whether this is a plain name or literal (safe to repeat without a `let`).
+    pub fn is_atom(&self) -> bool {
+        matches!(self, Ex::F(_) | Ex::I(_) | Ex::Var(_) | Ex::Time)
+    }
+}
+
+/// A statement.
+#[derive(Debug, Clone, PartialEq)]
+pub enum St {
+    /// An immutable binding, with an optional trailing comment.
+    Let {
+        /// Variable name.
+        name: String,
+        /// Its type.
+        ty: Ty,
+        /// Its value.
+        value: Ex,
+        /// Where it came from.
+        comment: Option<String>,
+    },
+    /// A comment line.
+    Comment(String),
+    /// `return e;`.
+    Return(Ex),
+}
+
+/// A function.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Function {
+    /// Comment lines above it.
+    pub doc: Vec<String>,
+    /// Its name.
+    pub name: String,
+    /// Parameters.
+    pub params: Vec<(String, Ty)>,
+    /// Return type.
+    pub ret: Ty,
+    /// Body.
+    pub body: Vec<St>,
+}
+
+/// A module-level constant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Const {
+    /// Its name.
+    pub name: String,
+    /// Its type.
+    pub ty: Ty,
+    /// Its value.
+    pub value: Ex,
+    /// What it means.
+    pub doc: String,
+}

@@ -1,0 +1,99 @@
+//! The hand-written runtime prelude in `shaders/`, split into named items so that only the
+//! items a scene uses are emitted.
+
+use std::collections::BTreeSet;
+
+use crate::print::Lang;
+
+const WGSL: &str = include_str!("../../../shaders/prelude.wgsl");
+const GLSL: &str = include_str!("../../../shaders/prelude.glsl");
+
+/// When an item may be emitted relative to the generated scene code.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Phase {
+    /// Before the scene's functions (primitives, operators, textures, sky).
+    Early,
+    /// After the distance and sample functions (march, normals, shadows, lighting helpers).
+    Scene,
+    /// After the lights and background (the per-pixel entry).
+    Lights,
+}
+
+/// One `// @item NAME` section.
+#[derive(Debug, Clone)]
+pub struct Item {
+    /// The name generated code refers to.
+    pub name: String,
+    /// The section's text.
+    pub text: String,
+    /// Where it goes.
+    pub phase: Phase,
+}
+
+/// All items of one language's prelude, in file order.
+pub fn items(lang: Lang) -> Vec<Item> {
+    let src = match lang {
+        Lang::Wgsl => WGSL,
+        Lang::Glsl => GLSL,
+    };
+    let mut out: Vec<Item> = vec![];
+    let mut phase = Phase::Early;
+    for line in src.lines() {
+        if let Some(p) = line.strip_prefix("// @phase ") {
+            phase = if p.trim() == "scene" { Phase::Scene } else { Phase::Lights };
+            out.push(Item { name: String::new(), text: String::new(), phase });
+        } else if let Some(name) = line.strip_prefix("// @item ") {
+            out.push(Item { name: name.trim().to_string(), text: String::new(), phase });
+        } else if let Some(item) = out.last_mut().filter(|i| !i.name.is_empty()) {
+            item.text.push_str(line);
+            item.text.push('\n');
+        }
+    }
+    out.retain(|i| !i.name.is_empty());
+    for i in &mut out {
+        i.text = i.text.trim_end().to_string() + "\n";
+    }
+    out
+}
+
+/// The identifiers in `code`.
+pub fn identifiers(code: &str) -> BTreeSet<&str> {
+    code.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_')).filter(|w| !w.is_empty()).collect()
+}
+
+/// The items `code` needs, directly or through other items, in prelude order.
+pub fn needed(lang: Lang, code: &str) -> Vec<Item> {
+    let all = items(lang);
+    let mut want: BTreeSet<String> = identifiers(code).into_iter().map(String::from).collect();
+    loop {
+        let before = want.len();
+        for item in &all {
+            if want.contains(&item.name) {
+                want.extend(identifiers(&item.text).into_iter().map(String::from));
+            }
+        }
+        if want.len() == before {
+            break;
+        }
+    }
+    all.into_iter().filter(|i| want.contains(&i.name)).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn both_preludes_define_the_same_items_in_the_same_order() {
+        let w: Vec<(String, Phase)> = items(Lang::Wgsl).into_iter().map(|i| (i.name, i.phase)).collect();
+        let g: Vec<(String, Phase)> = items(Lang::Glsl).into_iter().map(|i| (i.name, i.phase)).collect();
+        assert_eq!(w, g);
+        assert!(w.len() > 20);
+    }
+
+    #[test]
+    fn needed_items_follow_dependencies() {
+        let names: Vec<String> = needed(Lang::Wgsl, "sd_round_box(p, h, r)").into_iter().map(|i| i.name).collect();
+        assert_eq!(names, vec!["sd_box", "sd_round_box"]);
+    }
+}

@@ -1,0 +1,158 @@
+//! Printers from the AST to WGSL and GLSL source text.
+
+use sdfc_ir::expr::BinOp;
+
+use crate::ast::{Const, Ex, Function, St, Ty};
+
+/// A shading language family.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Lang {
+    /// WGSL.
+    Wgsl,
+    /// GLSL (every dialect shares the body).
+    Glsl,
+}
+
+/// Formats a float so it reads back as the same f32 and is a float literal in both languages.
+pub fn float(v: f32) -> String {
+    let v = if v == 0.0 { 0.0 } else { v };
+    let s = format!("{v:?}");
+    if s.contains(['.', 'e', 'E']) { s } else { format!("{s}.0") }
+}
+
+fn ty(lang: Lang, t: Ty) -> &'static str {
+    match (lang, t) {
+        (Lang::Wgsl, Ty::F32) => "f32",
+        (Lang::Wgsl, Ty::I32) => "i32",
+        (Lang::Wgsl, Ty::Vec2) => "vec2<f32>",
+        (Lang::Wgsl, Ty::Vec3) => "vec3<f32>",
+        (Lang::Glsl, Ty::F32) => "float",
+        (Lang::Glsl, Ty::I32) => "int",
+        (Lang::Glsl, Ty::Vec2) => "vec2",
+        (Lang::Glsl, Ty::Vec3) => "vec3",
+        (_, Ty::Sample) => "Sample",
+    }
+}
+
+fn prec(e: &Ex) -> u8 {
+    match e {
+        Ex::Bin(BinOp::Add | BinOp::Sub, ..) => 1,
+        Ex::Bin(BinOp::Mul | BinOp::Div, ..) => 2,
+        Ex::Neg(_) => 3,
+        Ex::F(v) if *v < 0.0 => 3,
+        Ex::I(v) if *v < 0 => 3,
+        _ => 4,
+    }
+}
+
+/// Prints one expression.
+pub fn expr(lang: Lang, e: &Ex) -> String {
+    match e {
+        Ex::F(v) => float(*v),
+        Ex::I(v) => v.to_string(),
+        Ex::Var(n) => n.clone(),
+        Ex::Time => match lang {
+            Lang::Wgsl => "u.time".into(),
+            Lang::Glsl => "u_time".into(),
+        },
+        Ex::Vec3(c) => {
+            let head = if lang == Lang::Wgsl { "vec3<f32>" } else { "vec3" };
+            if let [Ex::F(a), Ex::F(b), Ex::F(c)] = c.as_ref()
+                && a == b
+                && b == c
+            {
+                return format!("{head}({})", float(*a));
+            }
+            format!("{head}({}, {}, {})", expr(lang, &c[0]), expr(lang, &c[1]), expr(lang, &c[2]))
+        }
+        Ex::Call(name, args) => {
+            let args: Vec<String> = args.iter().map(|a| expr(lang, a)).collect();
+            format!("{name}({})", args.join(", "))
+        }
+        Ex::Bin(op, a, b) => {
+            let p = prec(e);
+            let left = wrap(lang, a, prec(a) < p);
+            // a - (b - c) and a / (b * c) keep their parentheses.
+            let right = wrap(lang, b, prec(b) < p || (prec(b) == p && matches!(op, BinOp::Sub | BinOp::Div)) || prec(b) == 3);
+            format!("{left} {} {right}", op.symbol())
+        }
+        Ex::Neg(a) => format!("-{}", wrap(lang, a, prec(a) < 4)),
+        Ex::Member(a, f) => format!("{}.{f}", wrap(lang, a, prec(a) < 4)),
+    }
+}
+
+fn wrap(lang: Lang, e: &Ex, parens: bool) -> String {
+    let s = expr(lang, e);
+    if parens { format!("({s})") } else { s }
+}
+
+/// Prints a constant declaration.
+pub fn constant(lang: Lang, c: &Const) -> String {
+    let value = expr(lang, &c.value);
+    match lang {
+        Lang::Wgsl => format!("// {}\nconst {}: {} = {value};\n", c.doc, c.name, ty(lang, c.ty)),
+        Lang::Glsl => format!("// {}\nconst {} {} = {value};\n", c.doc, ty(lang, c.ty), c.name),
+    }
+}
+
+/// Prints a function.
+pub fn function(lang: Lang, f: &Function) -> String {
+    let mut out = String::new();
+    for d in &f.doc {
+        out.push_str(&format!("// {d}\n"));
+    }
+    let params: Vec<String> = f
+        .params
+        .iter()
+        .map(|(n, t)| match lang {
+            Lang::Wgsl => format!("{n}: {}", ty(lang, *t)),
+            Lang::Glsl => format!("{} {n}", ty(lang, *t)),
+        })
+        .collect();
+    match lang {
+        Lang::Wgsl => out.push_str(&format!("fn {}({}) -> {} {{\n", f.name, params.join(", "), ty(lang, f.ret))),
+        Lang::Glsl => out.push_str(&format!("{} {}({}) {{\n", ty(lang, f.ret), f.name, params.join(", "))),
+    }
+    for s in &f.body {
+        match s {
+            St::Let { name, ty: t, value, comment } => {
+                let v = expr(lang, value);
+                let c = comment.as_ref().map_or(String::new(), |c| format!(" // {c}"));
+                match lang {
+                    Lang::Wgsl => out.push_str(&format!("    let {name}: {} = {v};{c}\n", ty(lang, *t))),
+                    Lang::Glsl => out.push_str(&format!("    {} {name} = {v};{c}\n", ty(lang, *t))),
+                }
+            }
+            St::Comment(c) => out.push_str(&format!("    // {c}\n")),
+            St::Return(e) => out.push_str(&format!("    return {};\n", expr(lang, e))),
+        }
+    }
+    out.push_str("}\n");
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn floats_read_back_exactly() {
+        for v in [1.0f32, 0.2, -3.0, 1e-5, 3.4e38, 0.1 + 0.2] {
+            let s = float(v);
+            assert_eq!(s.parse::<f32>().unwrap(), v, "{s}");
+            assert!(s.contains(['.', 'e']), "{s}");
+        }
+    }
+
+    #[test]
+    fn parentheses_follow_precedence() {
+        let a = || Ex::var("a");
+        let b = || Ex::var("b");
+        let sum = Ex::bin(BinOp::Add, a(), b());
+        assert_eq!(expr(Lang::Glsl, &Ex::bin(BinOp::Mul, sum.clone(), a())), "(a + b) * a");
+        assert_eq!(expr(Lang::Glsl, &Ex::bin(BinOp::Sub, a(), sum)), "a - (a + b)");
+        assert_eq!(expr(Lang::Glsl, &Ex::bin(BinOp::Sub, a(), Ex::F(-2.0))), "a - (-2.0)");
+        assert_eq!(expr(Lang::Wgsl, &Ex::vec3(Ex::F(1.0), Ex::F(1.0), Ex::F(1.0))), "vec3<f32>(1.0)");
+        assert_eq!(expr(Lang::Wgsl, &Ex::Time), "u.time");
+    }
+}

@@ -1,0 +1,82 @@
+//! What each subcommand does.
+
+use std::io::BufRead;
+
+use glam::Vec3;
+use sdfc_ir::eval::Frame;
+
+use crate::cli::{Cli, Command};
+use crate::diagnostics::Failure;
+use crate::output;
+
+/// Loads and lowers a scene file.
+pub fn compile_file(path: &str) -> Result<sdfc_ir::Program, Failure> {
+    let loaded = sdfc_scene::load(path).map_err(Failure::Load)?;
+    sdfc_ir::compile(&loaded).map_err(|diagnostic| Failure::Scene { path: loaded.path.clone(), source: loaded.source.clone(), diagnostic })
+}
+
+/// Runs one command line.
+pub fn run(cli: Cli) -> Result<(), Failure> {
+    match cli.command {
+        Command::Check { files } => {
+            let mut first = None;
+            for f in &files {
+                if let Err(e) = compile_file(f) {
+                    // Report every broken file, fail at the end.
+                    e.report();
+                    first.get_or_insert(());
+                }
+            }
+            match first {
+                Some(()) => Err(Failure::Plain(format!("{} of {} scene file(s) have errors", count_failures(&files), files.len()))),
+                None => Ok(()),
+            }
+        }
+        Command::Compile { file, target, stage, output } => {
+            let target: sdfc_codegen::Target = target.into();
+            let stage: sdfc_codegen::Stage = stage.into();
+            if target == sdfc_codegen::Target::Shadertoy && stage == sdfc_codegen::Stage::Vertex {
+                return Err(Failure::Plain("Shadertoy has no vertex stage: compile the fragment shader and paste it alone".into()));
+            }
+            let program = compile_file(&file)?;
+            let text = sdfc_codegen::generate(&program, target, stage).map_err(|e| Failure::Plain(e.to_string()))?;
+            output::write(output.as_deref(), &text)
+        }
+        Command::Eval { file, time, albedo, point } => {
+            if !time.is_finite() {
+                return Err(Failure::Plain(format!("--time must be a finite number, found {time}")));
+            }
+            let program = compile_file(&file)?;
+            let frame = Frame::new(&program, time);
+            let line = |p: Vec3| {
+                let s = frame.sample(p);
+                let d = frame.distance(p);
+                if albedo { format!("{} {} {} {}", d, s.surface.albedo.x, s.surface.albedo.y, s.surface.albedo.z) } else { format!("{d}") }
+            };
+            if point.len() == 3 {
+                return output::write(None, &format!("{}\n", line(Vec3::new(point[0], point[1], point[2]))));
+            }
+            let stdin = std::io::stdin();
+            let mut out = String::new();
+            for (i, l) in stdin.lock().lines().enumerate() {
+                let l = l.map_err(|e| Failure::Plain(format!("cannot read standard input: {e}")))?;
+                if l.trim().is_empty() {
+                    continue;
+                }
+                let nums: Result<Vec<f32>, _> = l.split_whitespace().map(str::parse::<f32>).collect();
+                match nums {
+                    Ok(v) if v.len() == 3 && v.iter().all(|x| x.is_finite()) => {
+                        out.push_str(&line(Vec3::new(v[0], v[1], v[2])));
+                        out.push('\n');
+                    }
+                    _ => return Err(Failure::Plain(format!("<stdin>:{}:1: expected three finite numbers `x y z`, found {:?}", i + 1, l))),
+                }
+            }
+            output::write(None, &out)
+        }
+    }
+}
+
+fn count_failures(files: &[String]) -> usize {
+    files.iter().filter(|f| compile_file(f).is_err()).count()
+}

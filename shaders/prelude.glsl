@@ -1,0 +1,377 @@
+// sdfc runtime prelude (GLSL, shared by every dialect). Each `// @item NAME` section is
+// emitted only when the generated code uses NAME. Its twin is prelude.wgsl.
+
+// @item Sample
+/// A distance with the surface that produced it.
+struct Sample {
+    float d;
+    vec3 albedo;
+    float ambient;
+    float diffuse;
+    float specular;
+    float shininess;
+};
+
+// @item sd_sphere
+float sd_sphere(vec3 p, float r) {
+    return length(p) - r;
+}
+
+// @item sd_box
+/// The exact ("linear") box of half-extents h.
+float sd_box(vec3 p, vec3 h) {
+    vec3 q = abs(p) - h;
+    return length(max(q, vec3(0.0))) + min(max(q.x, max(q.y, q.z)), 0.0);
+}
+
+// @item sd_cheap_box
+/// The tick's non-linear box: a bound, not the distance, off the faces.
+float sd_cheap_box(vec3 p, vec3 h) {
+    vec3 q = abs(p) - h;
+    return max(q.x, max(q.y, q.z));
+}
+
+// @item sd_round_box
+float sd_round_box(vec3 p, vec3 h, float r) {
+    return sd_box(p, h - vec3(r)) - r;
+}
+
+// @item sd_plane
+float sd_plane(vec3 p, vec3 n, float offset) {
+    return dot(p, n) - offset;
+}
+
+// @item sd_torus
+/// A torus around the y axis; other axes swizzle p first.
+float sd_torus(vec3 p, float major, float minor) {
+    return length(vec2(length(p.xz) - major, p.y)) - minor;
+}
+
+// @item sd_cylinder
+float sd_cylinder(vec3 p, float r, float h) {
+    vec2 d = abs(vec2(length(p.xz), p.y)) - vec2(r, h);
+    return min(max(d.x, d.y), 0.0) + length(max(d, vec2(0.0)));
+}
+
+// @item sd_capsule
+float sd_capsule(vec3 p, float r, float h) {
+    vec3 q = vec3(p.x, p.y - clamp(p.y, -h, h), p.z);
+    return length(q) - r;
+}
+
+// @item sd_ellipsoid
+/// A bound (exact only for spheres): |p / r| - 1 scaled by the smallest radius.
+float sd_ellipsoid(vec3 p, vec3 r) {
+    return (length(p / r) - 1.0) * min(r.x, min(r.y, r.z));
+}
+
+// @item smooth_min
+/// Polynomial smooth minimum: x = distance, y = blend factor (1 = all a).
+vec2 smooth_min(float a, float b, float k) {
+    if (k <= 0.0) {
+        return a < b ? vec2(a, 1.0) : vec2(b, 0.0);
+    }
+    float h = clamp(0.5 + 0.5 * (b - a) / k, 0.0, 1.0);
+    return vec2(mix(b, a, h) - k * h * (1.0 - h), h);
+}
+
+// @item mod_f
+/// mod(x, y) = x - y * floor(x / y), spelled out so every dialect agrees.
+float mod_f(float x, float y) {
+    return x - y * floor(x / y);
+}
+
+// @item repeat_axis
+/// One coordinate folded into the cell of size s centred on 0 (s = 0: unchanged).
+float repeat_axis(float x, float s) {
+    if (s <= 0.0) {
+        return x;
+    }
+    return x - s * roundEven(x / s);
+}
+
+// @item repeat_limited_axis
+/// One coordinate folded into the nearest of n cells of size s centred on 0.
+float repeat_limited_axis(float x, float s, float n) {
+    if (n <= 1.0) {
+        return x;
+    }
+    float c = (n - 1.0) * 0.5;
+    float id = clamp(roundEven(x / s + c), 0.0, n - 1.0);
+    return x - s * (id - c);
+}
+
+// @item rotate_2d
+/// Rotates (x, y) by angle radians.
+vec2 rotate_2d(vec2 q, float angle) {
+    float c = cos(angle);
+    float s = sin(angle);
+    return vec2(c * q.x - s * q.y, s * q.x + c * q.y);
+}
+
+// @item guard_box
+/// Keeps a Lipschitz-corrected warp a valid bound far away: max(b, min(d, 2 pad - b)),
+/// b the distance to the warped shape's bounding box lo..hi.
+float guard_box(vec3 p, vec3 lo, vec3 hi, float pad, float d) {
+    float b = sd_box(p - (lo + hi) * 0.5, (hi - lo) * 0.5);
+    return max(b, min(d, 2.0 * pad - b));
+}
+
+// @item sample_union
+Sample sample_union(Sample a, Sample b) {
+    if (b.d < a.d) {
+        return b;
+    }
+    return a;
+}
+
+// @item sample_intersection
+Sample sample_intersection(Sample a, Sample b) {
+    if (b.d > a.d) {
+        return b;
+    }
+    return a;
+}
+
+// @item sample_difference
+Sample sample_difference(Sample a, Sample b) {
+    if (-b.d > a.d) {
+        Sample s = b;
+        s.d = -b.d;
+        return s;
+    }
+    return a;
+}
+
+// @item sample_smooth
+/// Smooth blend of two samples; sa and sb (±1) turn the minimum into the other operations.
+Sample sample_smooth(Sample a, Sample b, float k, float sa, float sb) {
+    vec2 m = smooth_min(sa * a.d, sb * b.d, k);
+    float h = m.y;
+    return Sample(
+        sa * m.x,
+        mix(b.albedo, a.albedo, h),
+        mix(b.ambient, a.ambient, h),
+        mix(b.diffuse, a.diffuse, h),
+        mix(b.specular, a.specular, h),
+        mix(b.shininess, a.shininess, h)
+    );
+}
+
+// @item with_distance
+Sample with_distance(Sample s, float d) {
+    Sample r = s;
+    r.d = d;
+    return r;
+}
+
+// @item distance_bands
+/// Task 3's texture: colour bands every `period`, a line of `width` every `every`.
+vec3 distance_bands(float d, vec3 c0, vec3 c1, float period, float every, float width, vec3 line) {
+    if (mod_f(d, every) < width) {
+        return line;
+    }
+    return mix(c0, c1, mod_f(d, period) / period);
+}
+
+// @item checker
+vec3 checker(vec3 p, float size, vec3 a, vec3 b) {
+    vec3 c = floor(p / size);
+    if (mod_f(c.x + c.y + c.z, 2.0) < 0.5) {
+        return a;
+    }
+    return b;
+}
+
+// @item hash2
+/// Integer hash of a lattice point to [0, 1]; identical on every GPU and on the CPU.
+float hash2(int x, int y) {
+    uint h = (uint(x) * 1597334677u) ^ (uint(y) * 3812015801u);
+    h = (h ^ (h >> 16u)) * 2246822519u;
+    h = h ^ (h >> 13u);
+    return float(h >> 8u) / 16777215.0;
+}
+
+// @item value_noise
+float value_noise(vec2 p) {
+    vec2 i = floor(p);
+    vec2 f = p - i;
+    vec2 u = f * f * (vec2(3.0) - 2.0 * f);
+    int x = int(i.x);
+    int y = int(i.y);
+    float a = hash2(x, y);
+    float b = hash2(x + 1, y);
+    float c = hash2(x, y + 1);
+    float d = hash2(x + 1, y + 1);
+    return mix(mix(a, b, u.x), mix(c, d, u.x), u.y);
+}
+
+// @item sky
+/// A procedural cloudy blue sky, from the horizon's haze to a deeper blue overhead.
+vec3 sky(vec3 rd) {
+    float up = clamp(rd.y, 0.0, 1.0);
+    vec3 col = mix(vec3(0.72, 0.82, 0.94), vec3(0.22, 0.45, 0.85), sqrt(up));
+    if (rd.y > 0.0) {
+        vec2 uv = rd.xz / (rd.y + 0.2) * 2.0;
+        float n = 0.0;
+        float amp = 0.5;
+        vec2 q = uv;
+        for (int i = 0; i < 4; i = i + 1) {
+            n = n + amp * value_noise(q);
+            q = q * 2.03 + vec2(17.1, 9.3);
+            amp = amp * 0.5;
+        }
+        float cover = smoothstep(0.45, 0.8, n) * smoothstep(0.0, 0.25, rd.y);
+        col = mix(col, vec3(1.0), cover);
+    } else {
+        col = mix(col, vec3(0.55, 0.6, 0.65), clamp(-rd.y * 4.0, 0.0, 1.0));
+    }
+    return col;
+}
+
+// @item camera_ray
+/// The unit ray through pixel `frag` (top-left origin, pixel centres at .5) of a look-at
+/// camera with world up +Y and vertical field of view `fov_y`.
+vec3 camera_ray(vec2 frag, vec2 resolution, vec3 eye, vec3 look_at, float fov_y) {
+    vec3 forward = normalize(look_at - eye);
+    vec3 right = cross(forward, vec3(0.0, 1.0, 0.0));
+    if (length(right) < 1e-4) {
+        // Looking straight up or down: keep +X to the right.
+        right = cross(forward, vec3(0.0, 0.0, -sign(forward.y)));
+    }
+    right = normalize(right);
+    vec3 up = cross(right, forward);
+    vec2 ndc = vec2(2.0 * frag.x - resolution.x, resolution.y - 2.0 * frag.y) / resolution.y;
+    float h = tan(0.5 * fov_y);
+    return normalize(forward + h * (ndc.x * right + ndc.y * up));
+}
+
+// @phase scene
+// Everything below calls the generated sdf_scene.
+
+// @item march
+/// Sphere tracing: x = distance travelled (negative on a miss), y = steps taken.
+vec2 march(vec3 ro, vec3 rd) {
+    float t = 0.0;
+    for (int i = 0; i < MAX_STEPS; i = i + 1) {
+        float d = sdf_scene(ro + rd * t);
+        if (d < HIT_EPSILON) {
+            return vec2(t, float(i + 1));
+        }
+        t = t + d;
+        if (t > MAX_DISTANCE) {
+            return vec2(-1.0, float(i + 1));
+        }
+    }
+    return vec2(-1.0, float(MAX_STEPS));
+}
+
+// @item scene_normal
+/// The surface normal by central differences of the field.
+vec3 scene_normal(vec3 p) {
+    vec2 e = vec2(NORMAL_EPSILON, 0.0);
+    return normalize(vec3(
+        sdf_scene(p + e.xyy) - sdf_scene(p - e.xyy),
+        sdf_scene(p + e.yxy) - sdf_scene(p - e.yxy),
+        sdf_scene(p + e.yyx) - sdf_scene(p - e.yyx)
+    ));
+}
+
+// @item shadow_hard
+/// 1 if nothing lies between ro and maxt along rd, else 0.
+float shadow_hard(vec3 ro, vec3 rd, float maxt) {
+    float t = SHADOW_START;
+    for (int i = 0; i < SHADOW_STEPS; i = i + 1) {
+        if (t >= maxt) {
+            break;
+        }
+        float h = sdf_scene(ro + rd * t);
+        if (h < HIT_EPSILON) {
+            return 0.0;
+        }
+        t = t + h;
+    }
+    return 1.0;
+}
+
+// @item shadow_soft
+/// The lecture's soft shadow: the smallest k * h / t seen along the shadow ray.
+float shadow_soft(vec3 ro, vec3 rd, float maxt, float k) {
+    float res = 1.0;
+    float t = SHADOW_START;
+    for (int i = 0; i < SHADOW_STEPS; i = i + 1) {
+        if (t >= maxt) {
+            break;
+        }
+        float h = sdf_scene(ro + rd * t);
+        if (h < HIT_EPSILON) {
+            return 0.0;
+        }
+        res = min(res, k * h / t);
+        t = t + h;
+    }
+    return clamp(res, 0.0, 1.0);
+}
+
+// @item shadow_soft_improved
+/// The 2018 soft shadow, which estimates the closest approach between samples.
+float shadow_soft_improved(vec3 ro, vec3 rd, float maxt, float k) {
+    float res = 1.0;
+    float t = SHADOW_START;
+    float ph = 1e10;
+    for (int i = 0; i < SHADOW_STEPS; i = i + 1) {
+        if (t >= maxt) {
+            break;
+        }
+        float h = sdf_scene(ro + rd * t);
+        if (h < HIT_EPSILON) {
+            return 0.0;
+        }
+        float y = h * h / (2.0 * ph);
+        float d = sqrt(max(h * h - y * y, 0.0));
+        res = min(res, k * d / max(0.0, t - y));
+        ph = h;
+        t = t + h;
+    }
+    return clamp(res, 0.0, 1.0);
+}
+
+// @item blinn_phong
+/// Diffuse plus Blinn-Phong specular for unit normal n, view v and light direction l.
+vec3 blinn_phong(vec3 n, vec3 v, vec3 l, Sample s) {
+    float diff = max(dot(n, l), 0.0);
+    if (diff <= 0.0) {
+        return vec3(0.0);
+    }
+    vec3 h = normalize(l + v);
+    float spec = pow(max(dot(n, h), 0.0), s.shininess);
+    return s.albedo * (s.diffuse * diff) + vec3(s.specular * spec);
+}
+
+// @item spot_cone
+/// 1 inside the cone, 0 outside, smooth across the soft edge.
+float spot_cone(vec3 to_light, vec3 direction, float cos_outer, float cos_inner) {
+    return smoothstep(cos_outer, cos_inner, dot(-to_light, direction));
+}
+
+// @phase lights
+// Everything below calls the generated scene_lights and scene_background.
+
+// @item shade_pixel
+/// The colour of the ray through `frag`: shaded surface, sky, or the step count.
+vec4 shade_pixel(vec2 frag, vec2 resolution, vec3 eye, vec3 look_at, float fov_y, int view_mode) {
+    vec3 rd = camera_ray(frag, resolution, eye, look_at, fov_y);
+    vec2 hit = march(eye, rd);
+    if (view_mode == 1) {
+        float g = clamp(hit.y / STEP_VIEW_SCALE, 0.0, 1.0);
+        return vec4(g, g, g, 1.0);
+    }
+    if (hit.x < 0.0) {
+        return vec4(scene_background(rd), 1.0);
+    }
+    vec3 p = eye + rd * hit.x;
+    vec3 n = scene_normal(p);
+    Sample s = sample_scene(p);
+    vec3 col = s.albedo * s.ambient + scene_lights(p, n, -rd, s);
+    return vec4(clamp(col, vec3(0.0), vec3(1.0)), 1.0);
+}

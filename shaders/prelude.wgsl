@@ -1,0 +1,377 @@
+// sdfc runtime prelude (WGSL). Each `// @item NAME` section is emitted only when the
+// generated code uses NAME, so shaders carry no dead code. Its twin is prelude.glsl.
+
+// @item Sample
+/// A distance with the surface that produced it.
+struct Sample {
+    d: f32,
+    albedo: vec3<f32>,
+    ambient: f32,
+    diffuse: f32,
+    specular: f32,
+    shininess: f32,
+}
+
+// @item sd_sphere
+fn sd_sphere(p: vec3<f32>, r: f32) -> f32 {
+    return length(p) - r;
+}
+
+// @item sd_box
+/// The exact ("linear") box of half-extents h.
+fn sd_box(p: vec3<f32>, h: vec3<f32>) -> f32 {
+    let q = abs(p) - h;
+    return length(max(q, vec3<f32>(0.0))) + min(max(q.x, max(q.y, q.z)), 0.0);
+}
+
+// @item sd_cheap_box
+/// The tick's non-linear box: a bound, not the distance, off the faces.
+fn sd_cheap_box(p: vec3<f32>, h: vec3<f32>) -> f32 {
+    let q = abs(p) - h;
+    return max(q.x, max(q.y, q.z));
+}
+
+// @item sd_round_box
+fn sd_round_box(p: vec3<f32>, h: vec3<f32>, r: f32) -> f32 {
+    return sd_box(p, h - vec3<f32>(r)) - r;
+}
+
+// @item sd_plane
+fn sd_plane(p: vec3<f32>, n: vec3<f32>, offset: f32) -> f32 {
+    return dot(p, n) - offset;
+}
+
+// @item sd_torus
+/// A torus around the y axis; other axes swizzle p first.
+fn sd_torus(p: vec3<f32>, major: f32, minor: f32) -> f32 {
+    return length(vec2<f32>(length(p.xz) - major, p.y)) - minor;
+}
+
+// @item sd_cylinder
+fn sd_cylinder(p: vec3<f32>, r: f32, h: f32) -> f32 {
+    let d = abs(vec2<f32>(length(p.xz), p.y)) - vec2<f32>(r, h);
+    return min(max(d.x, d.y), 0.0) + length(max(d, vec2<f32>(0.0)));
+}
+
+// @item sd_capsule
+fn sd_capsule(p: vec3<f32>, r: f32, h: f32) -> f32 {
+    let q = vec3<f32>(p.x, p.y - clamp(p.y, -h, h), p.z);
+    return length(q) - r;
+}
+
+// @item sd_ellipsoid
+/// A bound (exact only for spheres): |p / r| - 1 scaled by the smallest radius.
+fn sd_ellipsoid(p: vec3<f32>, r: vec3<f32>) -> f32 {
+    return (length(p / r) - 1.0) * min(r.x, min(r.y, r.z));
+}
+
+// @item smooth_min
+/// Polynomial smooth minimum: x = distance, y = blend factor (1 = all a).
+fn smooth_min(a: f32, b: f32, k: f32) -> vec2<f32> {
+    if (k <= 0.0) {
+        return select(vec2<f32>(b, 0.0), vec2<f32>(a, 1.0), a < b);
+    }
+    let h = clamp(0.5 + 0.5 * (b - a) / k, 0.0, 1.0);
+    return vec2<f32>(mix(b, a, h) - k * h * (1.0 - h), h);
+}
+
+// @item mod_f
+/// GLSL's mod: x - y * floor(x / y).
+fn mod_f(x: f32, y: f32) -> f32 {
+    return x - y * floor(x / y);
+}
+
+// @item repeat_axis
+/// One coordinate folded into the cell of size s centred on 0 (s = 0: unchanged).
+fn repeat_axis(x: f32, s: f32) -> f32 {
+    if (s <= 0.0) {
+        return x;
+    }
+    return x - s * round(x / s);
+}
+
+// @item repeat_limited_axis
+/// One coordinate folded into the nearest of n cells of size s centred on 0.
+fn repeat_limited_axis(x: f32, s: f32, n: f32) -> f32 {
+    if (n <= 1.0) {
+        return x;
+    }
+    let c = (n - 1.0) * 0.5;
+    let id = clamp(round(x / s + c), 0.0, n - 1.0);
+    return x - s * (id - c);
+}
+
+// @item rotate_2d
+/// Rotates (x, y) by angle radians.
+fn rotate_2d(q: vec2<f32>, angle: f32) -> vec2<f32> {
+    let c = cos(angle);
+    let s = sin(angle);
+    return vec2<f32>(c * q.x - s * q.y, s * q.x + c * q.y);
+}
+
+// @item guard_box
+/// Keeps a Lipschitz-corrected warp a valid bound far away: max(b, min(d, 2 pad - b)),
+/// b the distance to the warped shape's bounding box lo..hi.
+fn guard_box(p: vec3<f32>, lo: vec3<f32>, hi: vec3<f32>, pad: f32, d: f32) -> f32 {
+    let b = sd_box(p - (lo + hi) * 0.5, (hi - lo) * 0.5);
+    return max(b, min(d, 2.0 * pad - b));
+}
+
+// @item sample_union
+fn sample_union(a: Sample, b: Sample) -> Sample {
+    if (b.d < a.d) {
+        return b;
+    }
+    return a;
+}
+
+// @item sample_intersection
+fn sample_intersection(a: Sample, b: Sample) -> Sample {
+    if (b.d > a.d) {
+        return b;
+    }
+    return a;
+}
+
+// @item sample_difference
+fn sample_difference(a: Sample, b: Sample) -> Sample {
+    if (-b.d > a.d) {
+        var s = b;
+        s.d = -b.d;
+        return s;
+    }
+    return a;
+}
+
+// @item sample_smooth
+/// Smooth blend of two samples; sa and sb (±1) turn the minimum into the other operations.
+fn sample_smooth(a: Sample, b: Sample, k: f32, sa: f32, sb: f32) -> Sample {
+    let m = smooth_min(sa * a.d, sb * b.d, k);
+    let h = m.y;
+    return Sample(
+        sa * m.x,
+        mix(b.albedo, a.albedo, h),
+        mix(b.ambient, a.ambient, h),
+        mix(b.diffuse, a.diffuse, h),
+        mix(b.specular, a.specular, h),
+        mix(b.shininess, a.shininess, h),
+    );
+}
+
+// @item with_distance
+fn with_distance(s: Sample, d: f32) -> Sample {
+    var r = s;
+    r.d = d;
+    return r;
+}
+
+// @item distance_bands
+/// Task 3's texture: colour bands every `period`, a line of `width` every `every`.
+fn distance_bands(d: f32, c0: vec3<f32>, c1: vec3<f32>, period: f32, every: f32, width: f32, line: vec3<f32>) -> vec3<f32> {
+    if (mod_f(d, every) < width) {
+        return line;
+    }
+    return mix(c0, c1, mod_f(d, period) / period);
+}
+
+// @item checker
+fn checker(p: vec3<f32>, size: f32, a: vec3<f32>, b: vec3<f32>) -> vec3<f32> {
+    let c = floor(p / size);
+    if (mod_f(c.x + c.y + c.z, 2.0) < 0.5) {
+        return a;
+    }
+    return b;
+}
+
+// @item hash2
+/// Integer hash of a lattice point to [0, 1]; identical on every GPU and on the CPU.
+fn hash2(x: i32, y: i32) -> f32 {
+    var h = (u32(x) * 1597334677u) ^ (u32(y) * 3812015801u);
+    h = (h ^ (h >> 16u)) * 2246822519u;
+    h = h ^ (h >> 13u);
+    return f32(h >> 8u) / 16777215.0;
+}
+
+// @item value_noise
+fn value_noise(p: vec2<f32>) -> f32 {
+    let i = floor(p);
+    let f = p - i;
+    let u = f * f * (vec2<f32>(3.0) - 2.0 * f);
+    let x = i32(i.x);
+    let y = i32(i.y);
+    let a = hash2(x, y);
+    let b = hash2(x + 1, y);
+    let c = hash2(x, y + 1);
+    let d = hash2(x + 1, y + 1);
+    return mix(mix(a, b, u.x), mix(c, d, u.x), u.y);
+}
+
+// @item sky
+/// A procedural cloudy blue sky, from the horizon's haze to a deeper blue overhead.
+fn sky(rd: vec3<f32>) -> vec3<f32> {
+    let up = clamp(rd.y, 0.0, 1.0);
+    var col = mix(vec3<f32>(0.72, 0.82, 0.94), vec3<f32>(0.22, 0.45, 0.85), sqrt(up));
+    if (rd.y > 0.0) {
+        let uv = rd.xz / (rd.y + 0.2) * 2.0;
+        var n = 0.0;
+        var amp = 0.5;
+        var q = uv;
+        for (var i = 0; i < 4; i = i + 1) {
+            n = n + amp * value_noise(q);
+            q = q * 2.03 + vec2<f32>(17.1, 9.3);
+            amp = amp * 0.5;
+        }
+        let cover = smoothstep(0.45, 0.8, n) * smoothstep(0.0, 0.25, rd.y);
+        col = mix(col, vec3<f32>(1.0), cover);
+    } else {
+        col = mix(col, vec3<f32>(0.55, 0.6, 0.65), clamp(-rd.y * 4.0, 0.0, 1.0));
+    }
+    return col;
+}
+
+// @item camera_ray
+/// The unit ray through pixel `frag` (top-left origin, pixel centres at .5) of a look-at
+/// camera with world up +Y and vertical field of view `fov_y`.
+fn camera_ray(frag: vec2<f32>, resolution: vec2<f32>, eye: vec3<f32>, look_at: vec3<f32>, fov_y: f32) -> vec3<f32> {
+    let forward = normalize(look_at - eye);
+    var right = cross(forward, vec3<f32>(0.0, 1.0, 0.0));
+    if (length(right) < 1e-4) {
+        // Looking straight up or down: keep +X to the right.
+        right = cross(forward, vec3<f32>(0.0, 0.0, -sign(forward.y)));
+    }
+    right = normalize(right);
+    let up = cross(right, forward);
+    let ndc = vec2<f32>(2.0 * frag.x - resolution.x, resolution.y - 2.0 * frag.y) / resolution.y;
+    let h = tan(0.5 * fov_y);
+    return normalize(forward + h * (ndc.x * right + ndc.y * up));
+}
+
+// @phase scene
+// Everything below calls the generated sdf_scene.
+
+// @item march
+/// Sphere tracing: x = distance travelled (negative on a miss), y = steps taken.
+fn march(ro: vec3<f32>, rd: vec3<f32>) -> vec2<f32> {
+    var t = 0.0;
+    for (var i = 0; i < MAX_STEPS; i = i + 1) {
+        let d = sdf_scene(ro + rd * t);
+        if (d < HIT_EPSILON) {
+            return vec2<f32>(t, f32(i + 1));
+        }
+        t = t + d;
+        if (t > MAX_DISTANCE) {
+            return vec2<f32>(-1.0, f32(i + 1));
+        }
+    }
+    return vec2<f32>(-1.0, f32(MAX_STEPS));
+}
+
+// @item scene_normal
+/// The surface normal by central differences of the field.
+fn scene_normal(p: vec3<f32>) -> vec3<f32> {
+    let e = vec2<f32>(NORMAL_EPSILON, 0.0);
+    return normalize(vec3<f32>(
+        sdf_scene(p + e.xyy) - sdf_scene(p - e.xyy),
+        sdf_scene(p + e.yxy) - sdf_scene(p - e.yxy),
+        sdf_scene(p + e.yyx) - sdf_scene(p - e.yyx),
+    ));
+}
+
+// @item shadow_hard
+/// 1 if nothing lies between ro and maxt along rd, else 0.
+fn shadow_hard(ro: vec3<f32>, rd: vec3<f32>, maxt: f32) -> f32 {
+    var t = SHADOW_START;
+    for (var i = 0; i < SHADOW_STEPS; i = i + 1) {
+        if (t >= maxt) {
+            break;
+        }
+        let h = sdf_scene(ro + rd * t);
+        if (h < HIT_EPSILON) {
+            return 0.0;
+        }
+        t = t + h;
+    }
+    return 1.0;
+}
+
+// @item shadow_soft
+/// The lecture's soft shadow: the smallest k * h / t seen along the shadow ray.
+fn shadow_soft(ro: vec3<f32>, rd: vec3<f32>, maxt: f32, k: f32) -> f32 {
+    var res = 1.0;
+    var t = SHADOW_START;
+    for (var i = 0; i < SHADOW_STEPS; i = i + 1) {
+        if (t >= maxt) {
+            break;
+        }
+        let h = sdf_scene(ro + rd * t);
+        if (h < HIT_EPSILON) {
+            return 0.0;
+        }
+        res = min(res, k * h / t);
+        t = t + h;
+    }
+    return clamp(res, 0.0, 1.0);
+}
+
+// @item shadow_soft_improved
+/// The 2018 soft shadow, which estimates the closest approach between samples.
+fn shadow_soft_improved(ro: vec3<f32>, rd: vec3<f32>, maxt: f32, k: f32) -> f32 {
+    var res = 1.0;
+    var t = SHADOW_START;
+    var ph = 1e10;
+    for (var i = 0; i < SHADOW_STEPS; i = i + 1) {
+        if (t >= maxt) {
+            break;
+        }
+        let h = sdf_scene(ro + rd * t);
+        if (h < HIT_EPSILON) {
+            return 0.0;
+        }
+        let y = h * h / (2.0 * ph);
+        let d = sqrt(max(h * h - y * y, 0.0));
+        res = min(res, k * d / max(0.0, t - y));
+        ph = h;
+        t = t + h;
+    }
+    return clamp(res, 0.0, 1.0);
+}
+
+// @item blinn_phong
+/// Diffuse plus Blinn-Phong specular for unit normal n, view v and light direction l.
+fn blinn_phong(n: vec3<f32>, v: vec3<f32>, l: vec3<f32>, s: Sample) -> vec3<f32> {
+    let diff = max(dot(n, l), 0.0);
+    if (diff <= 0.0) {
+        return vec3<f32>(0.0);
+    }
+    let h = normalize(l + v);
+    let spec = pow(max(dot(n, h), 0.0), s.shininess);
+    return s.albedo * (s.diffuse * diff) + vec3<f32>(s.specular * spec);
+}
+
+// @item spot_cone
+/// 1 inside the cone, 0 outside, smooth across the soft edge.
+fn spot_cone(to_light: vec3<f32>, direction: vec3<f32>, cos_outer: f32, cos_inner: f32) -> f32 {
+    return smoothstep(cos_outer, cos_inner, dot(-to_light, direction));
+}
+
+// @phase lights
+// Everything below calls the generated scene_lights and scene_background.
+
+// @item shade_pixel
+/// The colour of the ray through `frag`: shaded surface, sky, or the step count.
+fn shade_pixel(frag: vec2<f32>, resolution: vec2<f32>, eye: vec3<f32>, look_at: vec3<f32>, fov_y: f32, view_mode: i32) -> vec4<f32> {
+    let rd = camera_ray(frag, resolution, eye, look_at, fov_y);
+    let hit = march(eye, rd);
+    if (view_mode == 1) {
+        let g = clamp(hit.y / STEP_VIEW_SCALE, 0.0, 1.0);
+        return vec4<f32>(g, g, g, 1.0);
+    }
+    if (hit.x < 0.0) {
+        return vec4<f32>(scene_background(rd), 1.0);
+    }
+    let p = eye + rd * hit.x;
+    let n = scene_normal(p);
+    let s = sample_scene(p);
+    let col = s.albedo * s.ambient + scene_lights(p, n, -rd, s);
+    return vec4<f32>(clamp(col, vec3<f32>(0.0), vec3<f32>(1.0)), 1.0);
+}
