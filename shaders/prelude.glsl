@@ -237,7 +237,7 @@ vec3 camera_ray(vec2 frag, vec2 resolution, vec3 eye, vec3 look_at, float fov_y)
     vec3 right = cross(forward, vec3(0.0, 1.0, 0.0));
     if (length(right) < 1e-4) {
         // Looking straight up or down: keep +X to the right.
-        right = cross(forward, vec3(0.0, 0.0, -sign(forward.y)));
+        right = cross(forward, vec3(0.0, 0.0, sign(forward.y)));
     }
     right = normalize(right);
     vec3 up = cross(right, forward);

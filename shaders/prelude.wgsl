@@ -237,7 +237,7 @@ fn camera_ray(frag: vec2<f32>, resolution: vec2<f32>, eye: vec3<f32>, look_at: v
     var right = cross(forward, vec3<f32>(0.0, 1.0, 0.0));
     if (length(right) < 1e-4) {
         // Looking straight up or down: keep +X to the right.
-        right = cross(forward, vec3<f32>(0.0, 0.0, -sign(forward.y)));
+        right = cross(forward, vec3<f32>(0.0, 0.0, sign(forward.y)));
     }
     right = normalize(right);
     let up = cross(right, forward);

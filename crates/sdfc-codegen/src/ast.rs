@@ -56,9 +56,15 @@ impl Ex {
         Ex::Vec3(Box::new([x, y, z]))
     }
 
-    /// `a op b`.
+    /// `a op b`, dropping multiplications by 1 and additions of 0 so output stays readable.
     pub fn bin(op: BinOp, a: Ex, b: Ex) -> Ex {
-        Ex::Bin(op, Box::new(a), Box::new(b))
+        match (op, &a, &b) {
+            (BinOp::Mul, Ex::F(v), _) if *v == 1.0 => b,
+            (BinOp::Mul | BinOp::Div, _, Ex::F(v)) if *v == 1.0 => a,
+            (BinOp::Add, Ex::F(v), _) if *v == 0.0 => b,
+            (BinOp::Add | BinOp::Sub, _, Ex::F(v)) if *v == 0.0 => a,
+            _ => Ex::Bin(op, Box::new(a), Box::new(b)),
+        }
     }
 
     /// `e.field`.

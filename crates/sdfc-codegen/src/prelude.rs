@@ -40,10 +40,22 @@ pub fn items(lang: Lang) -> Vec<Item> {
     let mut phase = Phase::Early;
     for line in src.lines() {
         if let Some(p) = line.strip_prefix("// @phase ") {
-            phase = if p.trim() == "scene" { Phase::Scene } else { Phase::Lights };
-            out.push(Item { name: String::new(), text: String::new(), phase });
+            phase = if p.trim() == "scene" {
+                Phase::Scene
+            } else {
+                Phase::Lights
+            };
+            out.push(Item {
+                name: String::new(),
+                text: String::new(),
+                phase,
+            });
         } else if let Some(name) = line.strip_prefix("// @item ") {
-            out.push(Item { name: name.trim().to_string(), text: String::new(), phase });
+            out.push(Item {
+                name: name.trim().to_string(),
+                text: String::new(),
+                phase,
+            });
         } else if let Some(item) = out.last_mut().filter(|i| !i.name.is_empty()) {
             item.text.push_str(line);
             item.text.push('\n');
@@ -58,7 +70,9 @@ pub fn items(lang: Lang) -> Vec<Item> {
 
 /// The identifiers in `code`.
 pub fn identifiers(code: &str) -> BTreeSet<&str> {
-    code.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_')).filter(|w| !w.is_empty()).collect()
+    code.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+        .filter(|w| !w.is_empty())
+        .collect()
 }
 
 /// The items `code` needs, directly or through other items, in prelude order.
@@ -85,15 +99,24 @@ mod tests {
 
     #[test]
     fn both_preludes_define_the_same_items_in_the_same_order() {
-        let w: Vec<(String, Phase)> = items(Lang::Wgsl).into_iter().map(|i| (i.name, i.phase)).collect();
-        let g: Vec<(String, Phase)> = items(Lang::Glsl).into_iter().map(|i| (i.name, i.phase)).collect();
+        let w: Vec<(String, Phase)> = items(Lang::Wgsl)
+            .into_iter()
+            .map(|i| (i.name, i.phase))
+            .collect();
+        let g: Vec<(String, Phase)> = items(Lang::Glsl)
+            .into_iter()
+            .map(|i| (i.name, i.phase))
+            .collect();
         assert_eq!(w, g);
         assert!(w.len() > 20);
     }
 
     #[test]
     fn needed_items_follow_dependencies() {
-        let names: Vec<String> = needed(Lang::Wgsl, "sd_round_box(p, h, r)").into_iter().map(|i| i.name).collect();
+        let names: Vec<String> = needed(Lang::Wgsl, "sd_round_box(p, h, r)")
+            .into_iter()
+            .map(|i| i.name)
+            .collect();
         assert_eq!(names, vec!["sd_box", "sd_round_box"]);
     }
 }

@@ -17,7 +17,11 @@ pub enum Lang {
 pub fn float(v: f32) -> String {
     let v = if v == 0.0 { 0.0 } else { v };
     let s = format!("{v:?}");
-    if s.contains(['.', 'e', 'E']) { s } else { format!("{s}.0") }
+    if s.contains(['.', 'e', 'E']) {
+        s
+    } else {
+        format!("{s}.0")
+    }
 }
 
 fn ty(lang: Lang, t: Ty) -> &'static str {
@@ -56,14 +60,23 @@ pub fn expr(lang: Lang, e: &Ex) -> String {
             Lang::Glsl => "u_time".into(),
         },
         Ex::Vec3(c) => {
-            let head = if lang == Lang::Wgsl { "vec3<f32>" } else { "vec3" };
+            let head = if lang == Lang::Wgsl {
+                "vec3<f32>"
+            } else {
+                "vec3"
+            };
             if let [Ex::F(a), Ex::F(b), Ex::F(c)] = c.as_ref()
                 && a == b
                 && b == c
             {
                 return format!("{head}({})", float(*a));
             }
-            format!("{head}({}, {}, {})", expr(lang, &c[0]), expr(lang, &c[1]), expr(lang, &c[2]))
+            format!(
+                "{head}({}, {}, {})",
+                expr(lang, &c[0]),
+                expr(lang, &c[1]),
+                expr(lang, &c[2])
+            )
         }
         Ex::Call(name, args) => {
             let args: Vec<String> = args.iter().map(|a| expr(lang, a)).collect();
@@ -73,7 +86,13 @@ pub fn expr(lang: Lang, e: &Ex) -> String {
             let p = prec(e);
             let left = wrap(lang, a, prec(a) < p);
             // a - (b - c) and a / (b * c) keep their parentheses.
-            let right = wrap(lang, b, prec(b) < p || (prec(b) == p && matches!(op, BinOp::Sub | BinOp::Div)) || prec(b) == 3);
+            let right = wrap(
+                lang,
+                b,
+                prec(b) < p
+                    || (prec(b) == p && matches!(op, BinOp::Sub | BinOp::Div))
+                    || prec(b) == 3,
+            );
             format!("{left} {} {right}", op.symbol())
         }
         Ex::Neg(a) => format!("-{}", wrap(lang, a, prec(a) < 4)),
@@ -90,8 +109,18 @@ fn wrap(lang: Lang, e: &Ex, parens: bool) -> String {
 pub fn constant(lang: Lang, c: &Const) -> String {
     let value = expr(lang, &c.value);
     match lang {
-        Lang::Wgsl => format!("// {}\nconst {}: {} = {value};\n", c.doc, c.name, ty(lang, c.ty)),
-        Lang::Glsl => format!("// {}\nconst {} {} = {value};\n", c.doc, ty(lang, c.ty), c.name),
+        Lang::Wgsl => format!(
+            "// {}\nconst {}: {} = {value};\n",
+            c.doc,
+            c.name,
+            ty(lang, c.ty)
+        ),
+        Lang::Glsl => format!(
+            "// {}\nconst {} {} = {value};\n",
+            c.doc,
+            ty(lang, c.ty),
+            c.name
+        ),
     }
 }
 
@@ -110,16 +139,35 @@ pub fn function(lang: Lang, f: &Function) -> String {
         })
         .collect();
     match lang {
-        Lang::Wgsl => out.push_str(&format!("fn {}({}) -> {} {{\n", f.name, params.join(", "), ty(lang, f.ret))),
-        Lang::Glsl => out.push_str(&format!("{} {}({}) {{\n", ty(lang, f.ret), f.name, params.join(", "))),
+        Lang::Wgsl => out.push_str(&format!(
+            "fn {}({}) -> {} {{\n",
+            f.name,
+            params.join(", "),
+            ty(lang, f.ret)
+        )),
+        Lang::Glsl => out.push_str(&format!(
+            "{} {}({}) {{\n",
+            ty(lang, f.ret),
+            f.name,
+            params.join(", ")
+        )),
     }
     for s in &f.body {
         match s {
-            St::Let { name, ty: t, value, comment } => {
+            St::Let {
+                name,
+                ty: t,
+                value,
+                comment,
+            } => {
                 let v = expr(lang, value);
-                let c = comment.as_ref().map_or(String::new(), |c| format!(" // {c}"));
+                let c = comment
+                    .as_ref()
+                    .map_or(String::new(), |c| format!(" // {c}"));
                 match lang {
-                    Lang::Wgsl => out.push_str(&format!("    let {name}: {} = {v};{c}\n", ty(lang, *t))),
+                    Lang::Wgsl => {
+                        out.push_str(&format!("    let {name}: {} = {v};{c}\n", ty(lang, *t)))
+                    }
                     Lang::Glsl => out.push_str(&format!("    {} {name} = {v};{c}\n", ty(lang, *t))),
                 }
             }
@@ -149,10 +197,22 @@ mod tests {
         let a = || Ex::var("a");
         let b = || Ex::var("b");
         let sum = Ex::bin(BinOp::Add, a(), b());
-        assert_eq!(expr(Lang::Glsl, &Ex::bin(BinOp::Mul, sum.clone(), a())), "(a + b) * a");
-        assert_eq!(expr(Lang::Glsl, &Ex::bin(BinOp::Sub, a(), sum)), "a - (a + b)");
-        assert_eq!(expr(Lang::Glsl, &Ex::bin(BinOp::Sub, a(), Ex::F(-2.0))), "a - (-2.0)");
-        assert_eq!(expr(Lang::Wgsl, &Ex::vec3(Ex::F(1.0), Ex::F(1.0), Ex::F(1.0))), "vec3<f32>(1.0)");
+        assert_eq!(
+            expr(Lang::Glsl, &Ex::bin(BinOp::Mul, sum.clone(), a())),
+            "(a + b) * a"
+        );
+        assert_eq!(
+            expr(Lang::Glsl, &Ex::bin(BinOp::Sub, a(), sum)),
+            "a - (a + b)"
+        );
+        assert_eq!(
+            expr(Lang::Glsl, &Ex::bin(BinOp::Sub, a(), Ex::F(-2.0))),
+            "a - (-2.0)"
+        );
+        assert_eq!(
+            expr(Lang::Wgsl, &Ex::vec3(Ex::F(1.0), Ex::F(1.0), Ex::F(1.0))),
+            "vec3<f32>(1.0)"
+        );
         assert_eq!(expr(Lang::Wgsl, &Ex::Time), "u.time");
     }
 }

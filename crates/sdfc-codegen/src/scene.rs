@@ -21,7 +21,10 @@ pub struct SceneCode {
 
 /// Builds the scene's functions.
 pub fn generate(p: &Program) -> SceneCode {
-    let mut g = Gen { p, names: HashMap::new() };
+    let mut g = Gen {
+        p,
+        names: HashMap::new(),
+    };
     g.name_defs();
     let mut early = vec![];
     for def in g.def_order() {
@@ -35,7 +38,11 @@ pub fn generate(p: &Program) -> SceneCode {
     }
     early.push(sample);
     let late = vec![g.lights_function(), g.background_function()];
-    SceneCode { consts: g.consts(), early, late }
+    SceneCode {
+        consts: g.consts(),
+        early,
+        late,
+    }
 }
 
 struct Gen<'a> {
@@ -53,7 +60,12 @@ struct Body {
 
 impl Body {
     fn new() -> Self {
-        Body { stmts: vec![], next_p: 0, next_d: 0, next_s: 0 }
+        Body {
+            stmts: vec![],
+            next_p: 0,
+            next_d: 0,
+            next_s: 0,
+        }
     }
 
     fn bind(&mut self, prefix: char, ty: Ty, value: Ex, comment: Option<String>) -> Ex {
@@ -64,13 +76,26 @@ impl Body {
         };
         *counter += 1;
         let name = format!("{prefix}{counter}");
-        self.stmts.push(St::Let { name: name.clone(), ty, value, comment });
+        self.stmts.push(St::Let {
+            name: name.clone(),
+            ty,
+            value,
+            comment,
+        });
         Ex::Var(name)
     }
 }
 
 fn ident(name: &str) -> String {
-    name.chars().map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '_' }).collect()
+    name.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '_'
+            }
+        })
+        .collect()
 }
 
 fn swizzle(p: Ex, axis: u8) -> Ex {
@@ -103,7 +128,8 @@ impl Gen<'_> {
         let mut visited = BTreeSet::new();
         let mut roots = vec![self.p.root];
         for m in self.reachable_materials() {
-            if let Some(Texture::DistanceBands { def, .. }) = &self.p.materials[m as usize].texture {
+            if let Some(Texture::DistanceBands { def, .. }) = &self.p.materials[m as usize].texture
+            {
                 roots.push(self.p.defs[*def].node);
             }
         }
@@ -113,7 +139,13 @@ impl Gen<'_> {
         order
     }
 
-    fn visit_defs(&self, n: N, seen: &mut BTreeSet<usize>, visited: &mut BTreeSet<N>, order: &mut Vec<usize>) {
+    fn visit_defs(
+        &self,
+        n: N,
+        seen: &mut BTreeSet<usize>,
+        visited: &mut BTreeSet<N>,
+        order: &mut Vec<usize>,
+    ) {
         if !visited.insert(n) {
             return;
         }
@@ -144,7 +176,10 @@ impl Gen<'_> {
     }
 
     fn origin(&self, n: N) -> Option<String> {
-        self.p.origins.get(&n).map(|o| format!("{}, line {}", o.kind, o.line))
+        self.p
+            .origins
+            .get(&n)
+            .map(|o| format!("{}, line {}", o.kind, o.line))
     }
 
     fn e(&self, e: E) -> Ex {
@@ -210,11 +245,21 @@ impl Gen<'_> {
         const ID: [f32; 9] = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
         if m.iter().zip(ID).all(|(&e, v)| self.is(e, v)) {
             // A translation reads best as p - offset.
-            let offset = t.map(|e| self.p.pool.constant(e).map(|v| Ex::F(-v)).unwrap_or_else(|| Ex::Neg(Box::new(self.e(e)))));
+            let offset = t.map(|e| {
+                self.p
+                    .pool
+                    .constant(e)
+                    .map(|v| Ex::F(-v))
+                    .unwrap_or_else(|| Ex::Neg(Box::new(self.e(e))))
+            });
             let [x, y, z] = offset;
             return Ex::bin(BinOp::Sub, p.clone(), Ex::vec3(x, y, z));
         }
-        Ex::vec3(self.row(m, t, 0, p), self.row(m, t, 1, p), self.row(m, t, 2, p))
+        Ex::vec3(
+            self.row(m, t, 0, p),
+            self.row(m, t, 1, p),
+            self.row(m, t, 2, p),
+        )
     }
 
     /// The point a single-child node's child sees, bound to a variable when non-trivial.
@@ -230,17 +275,31 @@ impl Gen<'_> {
                     if self.is(period[i], 0.0) {
                         p.clone().member(COMPONENTS[i])
                     } else {
-                        Ex::call("repeat_axis", vec![p.clone().member(COMPONENTS[i]), self.e(period[i])])
+                        Ex::call(
+                            "repeat_axis",
+                            vec![p.clone().member(COMPONENTS[i]), self.e(period[i])],
+                        )
                     }
                 };
                 (Ex::vec3(c(0), c(1), c(2)), *child)
             }
-            Node::RepeatLimited { period, count, child } => {
+            Node::RepeatLimited {
+                period,
+                count,
+                child,
+            } => {
                 let c = |i: usize| {
                     if count[i] <= 1 {
                         p.clone().member(COMPONENTS[i])
                     } else {
-                        Ex::call("repeat_limited_axis", vec![p.clone().member(COMPONENTS[i]), self.e(period[i]), Ex::F(count[i] as f32)])
+                        Ex::call(
+                            "repeat_limited_axis",
+                            vec![
+                                p.clone().member(COMPONENTS[i]),
+                                self.e(period[i]),
+                                Ex::F(count[i] as f32),
+                            ],
+                        )
                     }
                 };
                 (Ex::vec3(c(0), c(1), c(2)), *child)
@@ -248,29 +307,59 @@ impl Gen<'_> {
             Node::Mirror { axes, child } => {
                 let c = |i: usize| {
                     let pc = p.clone().member(COMPONENTS[i]);
-                    if axes[i] { Ex::call("abs", vec![pc]) } else { pc }
+                    if axes[i] {
+                        Ex::call("abs", vec![pc])
+                    } else {
+                        pc
+                    }
                 };
                 (Ex::vec3(c(0), c(1), c(2)), *child)
             }
-            Node::Twist { axis, rate, curve, child } => {
+            Node::Twist {
+                axis,
+                rate,
+                curve,
+                child,
+            } => {
                 let a = *axis as usize;
                 let u = p.clone().member(COMPONENTS[a]);
                 let linear = Ex::bin(BinOp::Mul, self.e(*rate), u.clone());
                 let angle = if self.is(*curve, 0.0) {
                     linear
                 } else {
-                    let quad = Ex::bin(BinOp::Mul, self.e(*curve), Ex::bin(BinOp::Mul, u.clone(), u));
-                    if self.is(*rate, 0.0) { quad } else { Ex::bin(BinOp::Add, linear, quad) }
+                    let quad = Ex::bin(
+                        BinOp::Mul,
+                        self.e(*curve),
+                        Ex::bin(BinOp::Mul, u.clone(), u),
+                    );
+                    if self.is(*rate, 0.0) {
+                        quad
+                    } else {
+                        Ex::bin(BinOp::Add, linear, quad)
+                    }
                 };
                 (self.rotated_across(b, p, a, angle, comment.clone()), *child)
             }
-            Node::Taper { axis, base, rate, child } => {
+            Node::Taper {
+                axis,
+                base,
+                rate,
+                child,
+            } => {
                 let a = *axis as usize;
-                let f = Ex::bin(BinOp::Add, self.e(*base), Ex::bin(BinOp::Mul, self.e(*rate), p.clone().member(COMPONENTS[a])));
+                let f = Ex::bin(
+                    BinOp::Add,
+                    self.e(*base),
+                    Ex::bin(BinOp::Mul, self.e(*rate), p.clone().member(COMPONENTS[a])),
+                );
                 let f = b.bind('d', Ty::F32, f, Some("taper factor".into()));
                 let c = |i: usize| {
                     let pc = p.clone().member(COMPONENTS[i]);
-                    if i == a { pc } else { Ex::bin(BinOp::Mul, pc, f.clone()) }
+                    if i == a {
+                        pc
+                    } else {
+                        Ex::bin(BinOp::Mul, pc, f.clone())
+                    }
                 };
                 (Ex::vec3(c(0), c(1), c(2)), *child)
             }
@@ -286,20 +375,40 @@ impl Gen<'_> {
             | Node::Def { child, .. } => return Some((p.clone(), *child)),
             _ => return None,
         };
-        let q = if q.is_atom() { q } else { b.bind('p', Ty::Vec3, q, comment) };
+        let q = if q.is_atom() {
+            q
+        } else {
+            b.bind('p', Ty::Vec3, q, comment)
+        };
         Some((q, child))
     }
 
     /// `p` with its two coordinates across axis `a` rotated by `angle`.
-    fn rotated_across(&self, b: &mut Body, p: &Ex, a: usize, angle: Ex, comment: Option<String>) -> Ex {
+    fn rotated_across(
+        &self,
+        b: &mut Body,
+        p: &Ex,
+        a: usize,
+        angle: Ex,
+        comment: Option<String>,
+    ) -> Ex {
         let (i, j) = ((a + 1) % 3, (a + 2) % 3);
         let pair: &'static str = match (i, j) {
             (1, 2) => "yz",
             (2, 0) => "zx",
             _ => "xy",
         };
-        let r = b.bind('p', Ty::Vec2, Ex::call("rotate_2d", vec![p.clone().member(pair), angle]), comment);
-        let mut c = [p.clone().member("x"), p.clone().member("y"), p.clone().member("z")];
+        let r = b.bind(
+            'p',
+            Ty::Vec2,
+            Ex::call("rotate_2d", vec![p.clone().member(pair), angle]),
+            comment,
+        );
+        let mut c = [
+            p.clone().member("x"),
+            p.clone().member("y"),
+            p.clone().member("z"),
+        ];
         c[i] = r.clone().member("x");
         c[j] = r.member("y");
         let [x, y, z] = c;
@@ -311,19 +420,42 @@ impl Gen<'_> {
         match self.p.graph.node(n) {
             Node::Scale { s, .. } => Ex::bin(BinOp::Mul, d, self.e(*s)),
             Node::Stretch { s, .. } => {
-                let min = self.p.pool.constant(s[0]).zip(self.p.pool.constant(s[1])).zip(self.p.pool.constant(s[2])).map(|((a, b), c)| a.min(b).min(c));
+                let min = self
+                    .p
+                    .pool
+                    .constant(s[0])
+                    .zip(self.p.pool.constant(s[1]))
+                    .zip(self.p.pool.constant(s[2]))
+                    .map(|((a, b), c)| a.min(b).min(c));
                 let m = match min {
                     Some(v) => Ex::F(v),
-                    None => Ex::call("min", vec![self.e(s[0]), Ex::call("min", vec![self.e(s[1]), self.e(s[2])])]),
+                    None => Ex::call(
+                        "min",
+                        vec![
+                            self.e(s[0]),
+                            Ex::call("min", vec![self.e(s[1]), self.e(s[2])]),
+                        ],
+                    ),
                 };
                 Ex::bin(BinOp::Mul, d, m)
             }
             Node::Round { r, .. } => Ex::bin(BinOp::Sub, d, self.e(*r)),
             Node::Onion { t, .. } => Ex::bin(BinOp::Sub, Ex::call("abs", vec![d]), self.e(*t)),
-            Node::Lipschitz { divisor, .. } => Ex::bin(BinOp::Div, d, Ex::F(f32::from_bits(*divisor))),
+            Node::Lipschitz { divisor, .. } => {
+                Ex::bin(BinOp::Div, d, Ex::F(f32::from_bits(*divisor)))
+            }
             Node::Guard { lo, hi, pad, .. } => {
-                let v = |a: &[u32; 3]| Ex::vec3(Ex::F(f32::from_bits(a[0])), Ex::F(f32::from_bits(a[1])), Ex::F(f32::from_bits(a[2])));
-                Ex::call("guard_box", vec![p.clone(), v(lo), v(hi), Ex::F(f32::from_bits(*pad)), d])
+                let v = |a: &[u32; 3]| {
+                    Ex::vec3(
+                        Ex::F(f32::from_bits(a[0])),
+                        Ex::F(f32::from_bits(a[1])),
+                        Ex::F(f32::from_bits(a[2])),
+                    )
+                };
+                Ex::call(
+                    "guard_box",
+                    vec![p.clone(), v(lo), v(hi), Ex::F(f32::from_bits(*pad)), d],
+                )
             }
             _ => d,
         }
@@ -334,11 +466,22 @@ impl Gen<'_> {
             Node::Sphere { r } => Ex::call("sd_sphere", vec![p.clone(), self.e(*r)]),
             Node::Box { h } => Ex::call("sd_box", vec![p.clone(), self.v(*h)]),
             Node::CheapBox { h } => Ex::call("sd_cheap_box", vec![p.clone(), self.v(*h)]),
-            Node::RoundBox { h, r } => Ex::call("sd_round_box", vec![p.clone(), self.v(*h), self.e(*r)]),
+            Node::RoundBox { h, r } => {
+                Ex::call("sd_round_box", vec![p.clone(), self.v(*h), self.e(*r)])
+            }
             Node::Plane { n, d } => Ex::call("sd_plane", vec![p.clone(), self.v(*n), self.e(*d)]),
-            Node::Torus { major, minor, axis } => Ex::call("sd_torus", vec![swizzle(p.clone(), *axis), self.e(*major), self.e(*minor)]),
-            Node::Cylinder { r, h, axis } => Ex::call("sd_cylinder", vec![swizzle(p.clone(), *axis), self.e(*r), self.e(*h)]),
-            Node::Capsule { r, h, axis } => Ex::call("sd_capsule", vec![swizzle(p.clone(), *axis), self.e(*r), self.e(*h)]),
+            Node::Torus { major, minor, axis } => Ex::call(
+                "sd_torus",
+                vec![swizzle(p.clone(), *axis), self.e(*major), self.e(*minor)],
+            ),
+            Node::Cylinder { r, h, axis } => Ex::call(
+                "sd_cylinder",
+                vec![swizzle(p.clone(), *axis), self.e(*r), self.e(*h)],
+            ),
+            Node::Capsule { r, h, axis } => Ex::call(
+                "sd_capsule",
+                vec![swizzle(p.clone(), *axis), self.e(*r), self.e(*h)],
+            ),
             Node::Ellipsoid { radii } => Ex::call("sd_ellipsoid", vec![p.clone(), self.v(*radii)]),
             _ => return None,
         })
@@ -368,24 +511,39 @@ impl Gen<'_> {
         let value = match node {
             Node::Union(c) => nary(b, c, &|a, d| Ex::call("min", vec![a, d])),
             Node::Intersection(c) => nary(b, c, &|a, d| Ex::call("max", vec![a, d])),
-            Node::Difference(c) => nary(b, c, &|a, d| Ex::call("max", vec![a, Ex::Neg(Box::new(d))])),
-            Node::SmoothUnion { k, children } => nary(b, children, &|a, d| Ex::call("smooth_min", vec![a, d, self.e(*k)]).member("x")),
-            Node::SmoothIntersection { k, children } => {
-                nary(b, children, &|a, d| Ex::Neg(Box::new(Ex::call("smooth_min", vec![Ex::Neg(Box::new(a)), Ex::Neg(Box::new(d)), self.e(*k)]).member("x"))))
+            Node::Difference(c) => {
+                nary(b, c, &|a, d| Ex::call("max", vec![a, Ex::Neg(Box::new(d))]))
             }
-            Node::SmoothDifference { k, children } => {
-                nary(b, children, &|a, d| Ex::Neg(Box::new(Ex::call("smooth_min", vec![Ex::Neg(Box::new(a)), d, self.e(*k)]).member("x"))))
-            }
+            Node::SmoothUnion { k, children } => nary(b, children, &|a, d| {
+                Ex::call("smooth_min", vec![a, d, self.e(*k)]).member("x")
+            }),
+            Node::SmoothIntersection { k, children } => nary(b, children, &|a, d| {
+                Ex::Neg(Box::new(
+                    Ex::call(
+                        "smooth_min",
+                        vec![Ex::Neg(Box::new(a)), Ex::Neg(Box::new(d)), self.e(*k)],
+                    )
+                    .member("x"),
+                ))
+            }),
+            Node::SmoothDifference { k, children } => nary(b, children, &|a, d| {
+                Ex::Neg(Box::new(
+                    Ex::call("smooth_min", vec![Ex::Neg(Box::new(a)), d, self.e(*k)]).member("x"),
+                ))
+            }),
             _ => {
                 let (q, child) = self.space(b, n, p).expect("every non-leaf node maps space");
                 let d = self.dist(b, child, &q, own_def);
                 let out = self.post(n, p, d);
-                if matches!(node, Node::Paint { .. } | Node::Def { .. } | Node::Transform { .. } | Node::Repeat { .. } | Node::RepeatLimited { .. } | Node::Mirror { .. }) {
+                if out.is_atom() {
                     return out;
                 }
                 out
             }
         };
+        if value.is_atom() {
+            return value;
+        }
         b.bind('d', Ty::F32, value, comment)
     }
 
@@ -396,9 +554,19 @@ impl Gen<'_> {
         let value = self.dist(&mut b, d.node, &p, Some(def));
         b.stmts.push(St::Return(value));
         let line = self.p.origins.get(&d.node).map(|o| o.line);
-        let mut doc = vec![format!("Definition \"{}\"{}.", d.name, line.map_or(String::new(), |l| format!(" ({}:{l})", self.p.source_path)))];
+        let mut doc = vec![format!(
+            "Definition \"{}\"{}.",
+            d.name,
+            line.map_or(String::new(), |l| format!(" ({}:{l})", self.p.source_path))
+        )];
         doc.extend(self.contains_correction(d.node));
-        Function { doc, name: self.names[&def].clone(), params: vec![("p".into(), Ty::Vec3)], ret: Ty::F32, body: b.stmts }
+        Function {
+            doc,
+            name: self.names[&def].clone(),
+            params: vec![("p".into(), Ty::Vec3)],
+            ret: Ty::F32,
+            body: b.stmts,
+        }
     }
 
     /// A doc line naming the Lipschitz correction inside `start`'s own body, if any.
@@ -412,7 +580,9 @@ impl Gen<'_> {
             }
             if let Node::Lipschitz { divisor, .. } = node {
                 let l = crate::print::float(f32::from_bits(*divisor));
-                return Some(format!("Contains a warp divided by its Lipschitz bound {l}, computed by sdfc."));
+                return Some(format!(
+                    "Contains a warp divided by its Lipschitz bound {l}, computed by sdfc."
+                ));
             }
             stack.extend(node.children());
         }
@@ -424,9 +594,18 @@ impl Gen<'_> {
         let p = Ex::var("p");
         let value = self.dist(&mut b, self.p.root, &p, None);
         b.stmts.push(St::Return(value));
-        let mut doc = vec![format!("The whole scene's distance bound: {}.", self.p.name)];
+        let mut doc = vec![format!(
+            "The whole scene's distance bound: {}.",
+            self.p.name
+        )];
         doc.extend(self.contains_correction(self.p.root));
-        Function { doc, name: "sdf_scene".into(), params: vec![("p".into(), Ty::Vec3)], ret: Ty::F32, body: b.stmts }
+        Function {
+            doc,
+            name: "sdf_scene".into(),
+            params: vec![("p".into(), Ty::Vec3)],
+            ret: Ty::F32,
+            body: b.stmts,
+        }
     }
 
     fn has_paint(&self, n: N, memo: &mut HashMap<N, bool>) -> bool {
@@ -434,22 +613,36 @@ impl Gen<'_> {
             return v;
         }
         let node = self.p.graph.node(n);
-        let v = matches!(node, Node::Paint { .. }) || node.children().into_iter().any(|c| self.has_paint(c, memo));
+        let v = matches!(node, Node::Paint { .. })
+            || node.children().into_iter().any(|c| self.has_paint(c, memo));
         memo.insert(n, v);
         v
     }
 
     /// The sample (distance and surface) of node `n`.
-    fn sample(&self, b: &mut Body, n: N, p: &Ex, material: u32, used: &mut BTreeSet<u32>, memo: &mut HashMap<N, bool>) -> Ex {
+    fn sample(
+        &self,
+        b: &mut Body,
+        n: N,
+        p: &Ex,
+        material: u32,
+        used: &mut BTreeSet<u32>,
+        memo: &mut HashMap<N, bool>,
+    ) -> Ex {
         if !self.has_paint(n, memo) {
             used.insert(material);
             let d = self.dist(b, n, p, None);
-            return Ex::call(format!("material_{}", self.material_ident(material)), vec![Ex::var("pw"), d]);
+            return Ex::call(
+                format!("material_{}", self.material_ident(material)),
+                vec![Ex::var("pw"), d],
+            );
         }
         let node = self.p.graph.node(n);
         let comment = self.origin(n);
         let value = match node {
-            Node::Paint { material, child } => return self.sample(b, *child, p, *material, used, memo),
+            Node::Paint { material, child } => {
+                return self.sample(b, *child, p, *material, used, memo);
+            }
             Node::Def { child, .. } => return self.sample(b, *child, p, material, used, memo),
             Node::Union(c) | Node::Intersection(c) | Node::Difference(c) => {
                 let f = match node {
@@ -464,7 +657,9 @@ impl Gen<'_> {
                 }
                 acc
             }
-            Node::SmoothUnion { k, children } | Node::SmoothIntersection { k, children } | Node::SmoothDifference { k, children } => {
+            Node::SmoothUnion { k, children }
+            | Node::SmoothIntersection { k, children }
+            | Node::SmoothDifference { k, children } => {
                 let (sa, sb) = match node {
                     Node::SmoothUnion { .. } => (1.0, 1.0),
                     Node::SmoothIntersection { .. } => (-1.0, -1.0),
@@ -473,14 +668,21 @@ impl Gen<'_> {
                 let mut acc = self.sample(b, children[0], p, material, used, memo);
                 for &c in &children[1..] {
                     let s = self.sample(b, c, p, material, used, memo);
-                    acc = Ex::call("sample_smooth", vec![acc, s, self.e(*k), Ex::F(sa), Ex::F(sb)]);
+                    acc = Ex::call(
+                        "sample_smooth",
+                        vec![acc, s, self.e(*k), Ex::F(sa), Ex::F(sb)],
+                    );
                 }
                 acc
             }
             _ => {
                 let (q, child) = self.space(b, n, p).expect("every non-leaf node maps space");
                 let s = self.sample(b, child, &q, material, used, memo);
-                let s = if s.is_atom() { s } else { b.bind('s', Ty::Sample, s, None) };
+                let s = if s.is_atom() {
+                    s
+                } else {
+                    b.bind('s', Ty::Sample, s, None)
+                };
                 let d = self.post(n, p, s.clone().member("d"));
                 if d == s.clone().member("d") {
                     return s;
@@ -491,8 +693,14 @@ impl Gen<'_> {
         b.bind('s', Ty::Sample, value, comment)
     }
 
+    /// A unique identifier for material `m`: its name, plus its index if an earlier name maps
+    /// to the same identifier (`a-b` and `a_b`).
     fn material_ident(&self, m: u32) -> String {
-        ident(&self.p.materials[m as usize].name)
+        let base = ident(&self.p.materials[m as usize].name);
+        let clash = self.p.materials[..m as usize]
+            .iter()
+            .any(|o| ident(&o.name) == base);
+        if clash { format!("{base}_{m}") } else { base }
     }
 
     fn sample_function(&self, used: &mut BTreeSet<u32>) -> Function {
@@ -516,16 +724,56 @@ impl Gen<'_> {
         let mut body = vec![];
         let albedo = match &mat.texture {
             None => c(mat.color),
-            Some(Texture::DistanceBands { def, from, to, period, every, width, line }) => {
+            Some(Texture::DistanceBands {
+                def,
+                from,
+                to,
+                period,
+                every,
+                width,
+                line,
+            }) => {
                 let dist = Ex::call(self.names[def].clone(), vec![Ex::var("pw")]);
-                body.push(St::Let { name: "to_def".into(), ty: Ty::F32, value: dist, comment: Some(format!("distance to \"{}\"", self.p.defs[*def].name)) });
-                Ex::call("distance_bands", vec![Ex::var("to_def"), c(*from), c(*to), Ex::F(*period), Ex::F(*every), Ex::F(*width), c(*line)])
+                body.push(St::Let {
+                    name: "to_def".into(),
+                    ty: Ty::F32,
+                    value: dist,
+                    comment: Some(format!("distance to \"{}\"", self.p.defs[*def].name)),
+                });
+                Ex::call(
+                    "distance_bands",
+                    vec![
+                        Ex::var("to_def"),
+                        c(*from),
+                        c(*to),
+                        Ex::F(*period),
+                        Ex::F(*every),
+                        Ex::F(*width),
+                        c(*line),
+                    ],
+                )
             }
-            Some(Texture::Checker { size, other }) => Ex::call("checker", vec![Ex::var("pw"), Ex::F(*size), c(mat.color), c(*other)]),
+            Some(Texture::Checker { size, other }) => Ex::call(
+                "checker",
+                vec![Ex::var("pw"), Ex::F(*size), c(mat.color), c(*other)],
+            ),
         };
-        body.push(St::Return(Ex::call("Sample", vec![Ex::var("d"), albedo, Ex::F(mat.ambient), Ex::F(mat.diffuse), Ex::F(mat.specular), Ex::F(mat.shininess)])));
+        body.push(St::Return(Ex::call(
+            "Sample",
+            vec![
+                Ex::var("d"),
+                albedo,
+                Ex::F(mat.ambient),
+                Ex::F(mat.diffuse),
+                Ex::F(mat.specular),
+                Ex::F(mat.shininess),
+            ],
+        )));
         Function {
-            doc: vec![format!("Material \"{}\": albedo, ambient, diffuse, specular, shininess.", mat.name)],
+            doc: vec![format!(
+                "Material \"{}\": albedo, ambient, diffuse, specular, shininess.",
+                mat.name
+            )],
             name: format!("material_{}", self.material_ident(m)),
             params: vec![("pw".into(), Ty::Vec3), ("d".into(), Ty::F32)],
             ret: Ty::Sample,
@@ -540,46 +788,120 @@ impl Gen<'_> {
         for (i, light) in self.p.lights.iter().enumerate() {
             let (dir, maxt, cone, what) = match &light.kind {
                 LightKind::Point { position } => {
-                    body.push(St::Let { name: format!("to_light{i}"), ty: Ty::Vec3, value: Ex::bin(BinOp::Sub, c(*position), Ex::var("p")), comment: Some(format!("point light {i}")) });
+                    body.push(St::Let {
+                        name: format!("to_light{i}"),
+                        ty: Ty::Vec3,
+                        value: Ex::bin(BinOp::Sub, c(*position), Ex::var("p")),
+                        comment: Some(format!("point light {i}")),
+                    });
                     (None, None, None, "point")
                 }
-                LightKind::Spot { position, direction, cos_outer, cos_inner } => {
-                    body.push(St::Let { name: format!("to_light{i}"), ty: Ty::Vec3, value: Ex::bin(BinOp::Sub, c(*position), Ex::var("p")), comment: Some(format!("spot light {i}")) });
-                    (None, None, Some((c(*direction), *cos_outer, *cos_inner)), "spot")
+                LightKind::Spot {
+                    position,
+                    direction,
+                    cos_outer,
+                    cos_inner,
+                } => {
+                    body.push(St::Let {
+                        name: format!("to_light{i}"),
+                        ty: Ty::Vec3,
+                        value: Ex::bin(BinOp::Sub, c(*position), Ex::var("p")),
+                        comment: Some(format!("spot light {i}")),
+                    });
+                    (
+                        None,
+                        None,
+                        Some((c(*direction), *cos_outer, *cos_inner)),
+                        "spot",
+                    )
                 }
-                LightKind::Directional { direction } => (Some(c(direction.map(|x| -x))), Some(Ex::var("MAX_DISTANCE")), None, "directional"),
+                LightKind::Directional { direction } => (
+                    Some(c(direction.map(|x| -x))),
+                    Some(Ex::var("MAX_DISTANCE")),
+                    None,
+                    "directional",
+                ),
             };
             let _ = what;
             let (l, maxt) = match (dir, maxt) {
                 (Some(d), Some(m)) => (d, m),
                 _ => {
-                    body.push(St::Let { name: format!("dist{i}"), ty: Ty::F32, value: Ex::call("length", vec![Ex::var(format!("to_light{i}"))]), comment: None });
-                    body.push(St::Let { name: format!("l{i}"), ty: Ty::Vec3, value: Ex::bin(BinOp::Div, Ex::var(format!("to_light{i}")), Ex::var(format!("dist{i}"))), comment: None });
+                    body.push(St::Let {
+                        name: format!("dist{i}"),
+                        ty: Ty::F32,
+                        value: Ex::call("length", vec![Ex::var(format!("to_light{i}"))]),
+                        comment: None,
+                    });
+                    body.push(St::Let {
+                        name: format!("l{i}"),
+                        ty: Ty::Vec3,
+                        value: Ex::bin(
+                            BinOp::Div,
+                            Ex::var(format!("to_light{i}")),
+                            Ex::var(format!("dist{i}")),
+                        ),
+                        comment: None,
+                    });
                     (Ex::var(format!("l{i}")), Ex::var(format!("dist{i}")))
                 }
             };
-            let mut term = Ex::bin(BinOp::Mul, c(light.color), Ex::call("blinn_phong", vec![Ex::var("n"), Ex::var("v"), l.clone(), Ex::var("s")]));
+            let mut term = Ex::bin(
+                BinOp::Mul,
+                c(light.color),
+                Ex::call(
+                    "blinn_phong",
+                    vec![Ex::var("n"), Ex::var("v"), l.clone(), Ex::var("s")],
+                ),
+            );
             if let Some((d, co, ci)) = cone {
-                term = Ex::bin(BinOp::Mul, term, Ex::call("spot_cone", vec![l.clone(), d, Ex::F(co), Ex::F(ci)]));
+                term = Ex::bin(
+                    BinOp::Mul,
+                    term,
+                    Ex::call("spot_cone", vec![l.clone(), d, Ex::F(co), Ex::F(ci)]),
+                );
             }
-            let ro = Ex::bin(BinOp::Add, Ex::var("p"), Ex::bin(BinOp::Mul, Ex::var("n"), Ex::var("SHADOW_BIAS")));
+            let ro = Ex::bin(
+                BinOp::Add,
+                Ex::var("p"),
+                Ex::bin(BinOp::Mul, Ex::var("n"), Ex::var("SHADOW_BIAS")),
+            );
             let shadow = match light.shadow {
                 Shadow::None => None,
                 Shadow::Hard => Some(Ex::call("shadow_hard", vec![ro, l, maxt])),
-                Shadow::Soft { k, improved } => Some(Ex::call(if improved { "shadow_soft_improved" } else { "shadow_soft" }, vec![ro, l, maxt, Ex::F(k)])),
+                Shadow::Soft { k, improved } => Some(Ex::call(
+                    if improved {
+                        "shadow_soft_improved"
+                    } else {
+                        "shadow_soft"
+                    },
+                    vec![ro, l, maxt, Ex::F(k)],
+                )),
             };
             if let Some(s) = shadow {
                 term = Ex::bin(BinOp::Mul, term, s);
             }
-            body.push(St::Let { name: format!("c{i}"), ty: Ty::Vec3, value: term, comment: None });
+            body.push(St::Let {
+                name: format!("c{i}"),
+                ty: Ty::Vec3,
+                value: term,
+                comment: None,
+            });
             terms.push(Ex::var(format!("c{i}")));
         }
-        let total = terms.into_iter().reduce(|a, b| Ex::bin(BinOp::Add, a, b)).unwrap_or(Ex::vec3(Ex::F(0.0), Ex::F(0.0), Ex::F(0.0)));
+        let total = terms
+            .into_iter()
+            .reduce(|a, b| Ex::bin(BinOp::Add, a, b))
+            .unwrap_or(Ex::vec3(Ex::F(0.0), Ex::F(0.0), Ex::F(0.0)));
         body.push(St::Return(total));
         Function {
             doc: vec!["Diffuse and specular light from every light, with shadows.".into()],
             name: "scene_lights".into(),
-            params: vec![("p".into(), Ty::Vec3), ("n".into(), Ty::Vec3), ("v".into(), Ty::Vec3), ("s".into(), Ty::Sample)],
+            params: vec![
+                ("p".into(), Ty::Vec3),
+                ("n".into(), Ty::Vec3),
+                ("v".into(), Ty::Vec3),
+                ("s".into(), Ty::Sample),
+            ],
             ret: Ty::Vec3,
             body,
         }
@@ -591,29 +913,83 @@ impl Gen<'_> {
             Background::Sky => Ex::call("sky", vec![Ex::var("rd")]),
             Background::Color(col) => c(col),
             Background::Gradient { top, bottom } => {
-                let t = Ex::bin(BinOp::Add, Ex::bin(BinOp::Mul, Ex::var("rd").member("y"), Ex::F(0.5)), Ex::F(0.5));
+                let t = Ex::bin(
+                    BinOp::Add,
+                    Ex::bin(BinOp::Mul, Ex::var("rd").member("y"), Ex::F(0.5)),
+                    Ex::F(0.5),
+                );
                 Ex::call("mix", vec![c(bottom), c(top), t])
             }
         };
-        Function { doc: vec!["What a ray that hits nothing sees.".into()], name: "scene_background".into(), params: vec![("rd".into(), Ty::Vec3)], ret: Ty::Vec3, body: vec![St::Return(value)] }
+        Function {
+            doc: vec!["What a ray that hits nothing sees.".into()],
+            name: "scene_background".into(),
+            params: vec![("rd".into(), Ty::Vec3)],
+            ret: Ty::Vec3,
+            body: vec![St::Return(value)],
+        }
     }
 
     fn consts(&self) -> Vec<Const> {
         let s = self.p.settings;
-        let c = |name: &str, ty, value, doc: &str| Const { name: name.into(), ty, value, doc: doc.into() };
+        let c = |name: &str, ty, value, doc: &str| Const {
+            name: name.into(),
+            ty,
+            value,
+            doc: doc.into(),
+        };
         vec![
-            c("MAX_STEPS", Ty::I32, Ex::I(s.max_steps as i32), "Most steps a ray takes (the tick's RENDER_DEPTH)."),
-            c("HIT_EPSILON", Ty::F32, Ex::F(s.epsilon), "A ray hits when the distance falls below this."),
-            c("MAX_DISTANCE", Ty::F32, Ex::F(s.max_distance), "Rays stop this far from the eye."),
-            c("NORMAL_EPSILON", Ty::F32, Ex::F(s.epsilon), "Offset for the normal's central differences."),
-            c("SHADOW_BIAS", Ty::F32, Ex::F(2.0 * s.epsilon), "Shadow rays start this far off the surface."),
-            c("SHADOW_START", Ty::F32, Ex::F(10.0 * s.epsilon), "Shadow rays skip this much before testing."),
-            c("SHADOW_STEPS", Ty::I32, Ex::I(SHADOW_STEPS), "Most steps a shadow ray takes."),
-            c("STEP_VIEW_SCALE", Ty::F32, Ex::F(s.max_steps.min(256) as f32), "Step count shown as white in the step view."),
+            c(
+                "MAX_STEPS",
+                Ty::I32,
+                Ex::I(s.max_steps as i32),
+                "Most steps a ray takes (the tick's RENDER_DEPTH).",
+            ),
+            c(
+                "HIT_EPSILON",
+                Ty::F32,
+                Ex::F(s.epsilon),
+                "A ray hits when the distance falls below this.",
+            ),
+            c(
+                "MAX_DISTANCE",
+                Ty::F32,
+                Ex::F(s.max_distance),
+                "Rays stop this far from the eye.",
+            ),
+            c(
+                "NORMAL_EPSILON",
+                Ty::F32,
+                Ex::F(s.epsilon),
+                "Offset for the normal's central differences.",
+            ),
+            c(
+                "SHADOW_BIAS",
+                Ty::F32,
+                Ex::F(2.0 * s.epsilon),
+                "Shadow rays start this far off the surface.",
+            ),
+            c(
+                "SHADOW_START",
+                Ty::F32,
+                Ex::F(10.0 * s.epsilon),
+                "Shadow rays skip this much before testing.",
+            ),
+            c(
+                "SHADOW_STEPS",
+                Ty::I32,
+                Ex::I(SHADOW_STEPS),
+                "Most steps a shadow ray takes.",
+            ),
+            c(
+                "STEP_VIEW_SCALE",
+                Ty::F32,
+                Ex::F(s.max_steps.min(256) as f32),
+                "Step count shown as white in the step view.",
+            ),
         ]
     }
 }
 
 /// Most steps a shadow ray takes.
 pub const SHADOW_STEPS: i32 = 256;
-

@@ -30,7 +30,13 @@ pub enum Stage {
 
 impl Target {
     /// Every target.
-    pub const ALL: [Target; 5] = [Target::Wgsl, Target::Glsl450, Target::Glsl330, Target::Glsl300es, Target::Shadertoy];
+    pub const ALL: [Target; 5] = [
+        Target::Wgsl,
+        Target::Glsl450,
+        Target::Glsl330,
+        Target::Glsl300es,
+        Target::Shadertoy,
+    ];
 
     /// The name used on the command line.
     pub fn name(self) -> &'static str {
@@ -56,7 +62,11 @@ impl Target {
 
     /// The language family.
     pub fn lang(self) -> Lang {
-        if self == Target::Wgsl { Lang::Wgsl } else { Lang::Glsl }
+        if self == Target::Wgsl {
+            Lang::Wgsl
+        } else {
+            Lang::Glsl
+        }
     }
 }
 
@@ -192,7 +202,14 @@ float u_time;
 
 /// The Shadertoy entry: the scene's screenshot camera, orbited by dragging the mouse.
 pub fn shadertoy_main(cam: &ShadertoyCamera) -> String {
-    let v = |a: [f32; 3]| format!("vec3({}, {}, {})", print::float(a[0]), print::float(a[1]), print::float(a[2]));
+    let v = |a: [f32; 3]| {
+        format!(
+            "vec3({}, {}, {})",
+            print::float(a[0]),
+            print::float(a[1]),
+            print::float(a[2])
+        )
+    };
     format!(
         "\
 void mainImage(out vec4 fragColor, in vec2 fragCoord) {{

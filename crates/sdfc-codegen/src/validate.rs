@@ -19,26 +19,42 @@ fn validator() -> Validator {
 
 /// Parses and validates a WGSL module.
 pub fn wgsl(source: &str) -> Result<naga::Module, ValidationError> {
-    let module = naga::front::wgsl::parse_str(source).map_err(|e| ValidationError { language: "WGSL", details: e.emit_to_string_with_path(source, "generated.wgsl") })?;
-    validator().validate(&module).map_err(|e| ValidationError { language: "WGSL", details: e.emit_to_string_with_path(source, "generated.wgsl") })?;
+    let module = naga::front::wgsl::parse_str(source).map_err(|e| ValidationError {
+        language: "WGSL",
+        details: e.emit_to_string_with_path(source, "generated.wgsl"),
+    })?;
+    validator().validate(&module).map_err(|e| ValidationError {
+        language: "WGSL",
+        details: e.emit_to_string_with_path(source, "generated.wgsl"),
+    })?;
     Ok(module)
 }
 
 /// Parses and validates a GLSL 4.50 shader of `stage`.
 pub fn glsl(source: &str, stage: naga::ShaderStage) -> Result<naga::Module, ValidationError> {
     let mut frontend = naga::front::glsl::Frontend::default();
-    let module = frontend.parse(&naga::front::glsl::Options::from(stage), source).map_err(|e| {
-        let details = e
-            .errors
-            .iter()
-            .map(|err| {
-                let at = err.location(source).map_or(String::new(), |l| format!("generated.glsl:{}:{}: ", l.line_number, l.line_position));
-                format!("{at}{:?}", err.kind)
-            })
-            .collect::<Vec<_>>()
-            .join("\n");
-        ValidationError { language: "GLSL", details }
+    let module = frontend
+        .parse(&naga::front::glsl::Options::from(stage), source)
+        .map_err(|e| {
+            let details = e
+                .errors
+                .iter()
+                .map(|err| {
+                    let at = err.location(source).map_or(String::new(), |l| {
+                        format!("generated.glsl:{}:{}: ", l.line_number, l.line_position)
+                    });
+                    format!("{at}{:?}", err.kind)
+                })
+                .collect::<Vec<_>>()
+                .join("\n");
+            ValidationError {
+                language: "GLSL",
+                details,
+            }
+        })?;
+    validator().validate(&module).map_err(|e| ValidationError {
+        language: "GLSL",
+        details: e.emit_to_string_with_path(source, "generated.glsl"),
     })?;
-    validator().validate(&module).map_err(|e| ValidationError { language: "GLSL", details: e.emit_to_string_with_path(source, "generated.glsl") })?;
     Ok(module)
 }

@@ -17,12 +17,18 @@ const INF: f32 = f32::INFINITY;
 impl Aabb {
     /// Everything.
     pub fn infinite() -> Self {
-        Aabb { lo: [-INF; 3], hi: [INF; 3] }
+        Aabb {
+            lo: [-INF; 3],
+            hi: [INF; 3],
+        }
     }
 
     /// The box `-h..h`.
     pub fn centred(h: [f32; 3]) -> Self {
-        Aabb { lo: [-h[0], -h[1], -h[2]], hi: h }
+        Aabb {
+            lo: [-h[0], -h[1], -h[2]],
+            hi: h,
+        }
     }
 
     /// Whether every side is finite.
@@ -32,17 +38,26 @@ impl Aabb {
 
     /// Grown by `d` on every side.
     pub fn expand(&self, d: f32) -> Self {
-        Aabb { lo: self.lo.map(|v| v - d), hi: self.hi.map(|v| v + d) }
+        Aabb {
+            lo: self.lo.map(|v| v - d),
+            hi: self.hi.map(|v| v + d),
+        }
     }
 
     /// The smallest box holding both.
     pub fn union(&self, o: &Aabb) -> Self {
-        Aabb { lo: [0, 1, 2].map(|i| self.lo[i].min(o.lo[i])), hi: [0, 1, 2].map(|i| self.hi[i].max(o.hi[i])) }
+        Aabb {
+            lo: [0, 1, 2].map(|i| self.lo[i].min(o.lo[i])),
+            hi: [0, 1, 2].map(|i| self.hi[i].max(o.hi[i])),
+        }
     }
 
     /// The overlap of both (may be empty, with lo > hi).
     pub fn intersect(&self, o: &Aabb) -> Self {
-        Aabb { lo: [0, 1, 2].map(|i| self.lo[i].max(o.lo[i])), hi: [0, 1, 2].map(|i| self.hi[i].min(o.hi[i])) }
+        Aabb {
+            lo: [0, 1, 2].map(|i| self.lo[i].max(o.lo[i])),
+            hi: [0, 1, 2].map(|i| self.hi[i].min(o.hi[i])),
+        }
     }
 
     /// Largest |coordinate| on axis `i`.
@@ -58,12 +73,19 @@ impl Aabb {
 
     /// Largest distance from the origin of any point in the box.
     pub fn radius(&self) -> f32 {
-        (0..3).map(|i| self.reach(i)).map(|r| r * r).sum::<f32>().sqrt()
+        (0..3)
+            .map(|i| self.reach(i))
+            .map(|r| r * r)
+            .sum::<f32>()
+            .sqrt()
     }
 
     /// Centre and half-size.
     pub fn centre_half(&self) -> ([f32; 3], [f32; 3]) {
-        ([0, 1, 2].map(|i| 0.5 * (self.lo[i] + self.hi[i])), [0, 1, 2].map(|i| 0.5 * (self.hi[i] - self.lo[i])))
+        (
+            [0, 1, 2].map(|i| 0.5 * (self.lo[i] + self.hi[i])),
+            [0, 1, 2].map(|i| 0.5 * (self.hi[i] - self.lo[i])),
+        )
     }
 }
 
@@ -77,7 +99,11 @@ pub struct Bounds<'a> {
 impl<'a> Bounds<'a> {
     /// A bounds cache over `graph`.
     pub fn new(graph: &'a Graph, pool: &'a ExprPool) -> Self {
-        Bounds { graph, pool, cache: vec![None; graph.len()] }
+        Bounds {
+            graph,
+            pool,
+            cache: vec![None; graph.len()],
+        }
     }
 
     fn hi(&self, e: E) -> f32 {
@@ -111,7 +137,9 @@ impl<'a> Bounds<'a> {
         let pool = self.pool;
         match self.graph.node(n).clone() {
             Node::Sphere { r } => Aabb::centred([self.hi(r); 3]),
-            Node::Box { h } | Node::CheapBox { h } | Node::RoundBox { h, .. } => Aabb::centred(self.hi3(h)),
+            Node::Box { h } | Node::CheapBox { h } | Node::RoundBox { h, .. } => {
+                Aabb::centred(self.hi3(h))
+            }
             Node::Ellipsoid { radii } => Aabb::centred(self.hi3(radii)),
             Node::Plane { .. } => Aabb::infinite(),
             Node::Torus { major, minor, axis } => {
@@ -125,18 +153,34 @@ impl<'a> Bounds<'a> {
                 if !c.is_finite() && m.iter().zip(IDENTITY).all(|(&e, i)| pool.is(e, i)) {
                     // Translation of an unbounded child: shift the finite sides only.
                     let t = t.map(|e| pool.range(e));
-                    return Aabb { lo: [0, 1, 2].map(|i| c.lo[i] - t[i].hi), hi: [0, 1, 2].map(|i| c.hi[i] - t[i].lo) };
+                    return Aabb {
+                        lo: [0, 1, 2].map(|i| c.lo[i] - t[i].hi),
+                        hi: [0, 1, 2].map(|i| c.hi[i] - t[i].lo),
+                    };
                 }
                 if !c.is_finite() {
                     return Aabb::infinite();
                 }
                 // The child sees q = m p + t, so p = mᵀ (q - t).
-                let consts: Option<Vec<f32>> = m.iter().chain(t.iter()).map(|&e| pool.constant(e)).collect();
+                let consts: Option<Vec<f32>> = m
+                    .iter()
+                    .chain(t.iter())
+                    .map(|&e| pool.constant(e))
+                    .collect();
                 match consts {
                     Some(v) => {
-                        let mut out = Aabb { lo: [INF; 3], hi: [-INF; 3] };
+                        let mut out = Aabb {
+                            lo: [INF; 3],
+                            hi: [-INF; 3],
+                        };
                         for corner in 0..8 {
-                            let q = [0, 1, 2].map(|i| if corner >> i & 1 == 1 { c.hi[i] } else { c.lo[i] });
+                            let q = [0, 1, 2].map(|i| {
+                                if corner >> i & 1 == 1 {
+                                    c.hi[i]
+                                } else {
+                                    c.lo[i]
+                                }
+                            });
                             let d = [q[0] - v[9], q[1] - v[10], q[2] - v[11]];
                             for i in 0..3 {
                                 let p = v[i] * d[0] + v[3 + i] * d[1] + v[6 + i] * d[2];
@@ -148,7 +192,11 @@ impl<'a> Bounds<'a> {
                     }
                     None => {
                         // A moving rotation: bound by the sphere around the moving centre.
-                        let r = c.radius() + t.iter().map(|&e| pool.max_abs(e).powi(2)).sum::<f32>().sqrt();
+                        let r = c.radius()
+                            + t.iter()
+                                .map(|&e| pool.max_abs(e).powi(2))
+                                .sum::<f32>()
+                                .sqrt();
                         Aabb::centred([r; 3])
                     }
                 }
@@ -156,45 +204,71 @@ impl<'a> Bounds<'a> {
             Node::Scale { s, child } => {
                 let c = self.of(child);
                 let k = self.hi(s);
-                Aabb { lo: c.lo.map(|v| v * k), hi: c.hi.map(|v| v * k) }
+                Aabb {
+                    lo: c.lo.map(|v| v * k),
+                    hi: c.hi.map(|v| v * k),
+                }
             }
             Node::Stretch { s, child } => {
                 let c = self.of(child);
                 let k = self.hi3(s);
-                Aabb { lo: [0, 1, 2].map(|i| c.lo[i] * k[i]), hi: [0, 1, 2].map(|i| c.hi[i] * k[i]) }
+                Aabb {
+                    lo: [0, 1, 2].map(|i| c.lo[i] * k[i]),
+                    hi: [0, 1, 2].map(|i| c.hi[i] * k[i]),
+                }
             }
-            Node::Union(c) => c.iter().map(|&c| self.of(c)).reduce(|a, b| a.union(&b)).unwrap_or(Aabb::infinite()),
+            Node::Union(c) => c
+                .iter()
+                .map(|&c| self.of(c))
+                .reduce(|a, b| a.union(&b))
+                .unwrap_or(Aabb::infinite()),
             Node::SmoothUnion { k, children } => {
                 let grow = self.hi(k) * 0.25;
-                children.iter().map(|&c| self.of(c)).reduce(|a, b| a.union(&b)).unwrap_or(Aabb::infinite()).expand(grow)
+                children
+                    .iter()
+                    .map(|&c| self.of(c))
+                    .reduce(|a, b| a.union(&b))
+                    .unwrap_or(Aabb::infinite())
+                    .expand(grow)
             }
-            Node::Intersection(c) | Node::SmoothIntersection { children: c, .. } => {
-                c.iter().map(|&c| self.of(c)).reduce(|a, b| a.intersect(&b)).unwrap_or(Aabb::infinite())
+            Node::Intersection(c) | Node::SmoothIntersection { children: c, .. } => c
+                .iter()
+                .map(|&c| self.of(c))
+                .reduce(|a, b| a.intersect(&b))
+                .unwrap_or(Aabb::infinite()),
+            Node::Difference(c) | Node::SmoothDifference { children: c, .. } => {
+                c.first().map_or(Aabb::infinite(), |&c| self.of(c))
             }
-            Node::Difference(c) | Node::SmoothDifference { children: c, .. } => c.first().map_or(Aabb::infinite(), |&c| self.of(c)),
             Node::Round { r, child } => self.of(child).expand(self.hi(r)),
             Node::Onion { t, child } => self.of(child).expand(self.hi(t)),
             Node::Repeat { period, child } => {
                 let mut c = self.of(child);
-                for i in 0..3 {
-                    if !pool.is(period[i], 0.0) {
+                for (i, &p) in period.iter().enumerate() {
+                    if !pool.is(p, 0.0) {
                         c.lo[i] = -INF;
                         c.hi[i] = INF;
                     }
                 }
                 c
             }
-            Node::RepeatLimited { period, count, child } => {
+            Node::RepeatLimited {
+                period,
+                count,
+                child,
+            } => {
                 let c = self.of(child);
                 let p = self.hi3(period);
                 let reach = [0, 1, 2].map(|i| (count[i] as f32 - 1.0) * 0.5 * p[i]);
-                Aabb { lo: [0, 1, 2].map(|i| c.lo[i] - reach[i]), hi: [0, 1, 2].map(|i| c.hi[i] + reach[i]) }
+                Aabb {
+                    lo: [0, 1, 2].map(|i| c.lo[i] - reach[i]),
+                    hi: [0, 1, 2].map(|i| c.hi[i] + reach[i]),
+                }
             }
             Node::Mirror { axes, child } => {
                 let c = self.of(child);
                 let mut out = c;
-                for i in 0..3 {
-                    if axes[i] {
+                for (i, &folded) in axes.iter().enumerate() {
+                    if folded {
                         let r = c.reach(i);
                         out.lo[i] = -r;
                         out.hi[i] = r;
@@ -211,7 +285,12 @@ impl<'a> Bounds<'a> {
                 out.hi[a] = c.hi[a];
                 out
             }
-            Node::Taper { axis, base, rate, child } => {
+            Node::Taper {
+                axis,
+                base,
+                rate,
+                child,
+            } => {
                 let c = self.of(child);
                 let a = axis as usize;
                 let f_min = taper_factor_min(pool, base, rate, c.lo[a], c.hi[a]);
@@ -226,10 +305,18 @@ impl<'a> Bounds<'a> {
             Node::Bend { child, .. } => {
                 let c = self.of(child);
                 let r = c.radius_about(2);
-                Aabb { lo: [-r, -r, c.lo[2]], hi: [r, r, c.hi[2]] }
+                Aabb {
+                    lo: [-r, -r, c.lo[2]],
+                    hi: [r, r, c.hi[2]],
+                }
             }
-            Node::Lipschitz { child, .. } | Node::Paint { child, .. } | Node::Def { child, .. } => self.of(child),
-            Node::Guard { lo, hi, .. } => Aabb { lo: lo.map(f32::from_bits), hi: hi.map(f32::from_bits) },
+            Node::Lipschitz { child, .. } | Node::Paint { child, .. } | Node::Def { child, .. } => {
+                self.of(child)
+            }
+            Node::Guard { lo, hi, .. } => Aabb {
+                lo: lo.map(f32::from_bits),
+                hi: hi.map(f32::from_bits),
+            },
         }
     }
 }
@@ -240,12 +327,18 @@ const IDENTITY: [f32; 9] = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
 pub fn taper_factor_min(pool: &ExprPool, base: E, rate: E, lo: f32, hi: f32) -> f32 {
     let b = pool.range(base);
     let r = pool.range(rate);
-    [r.lo * lo, r.lo * hi, r.hi * lo, r.hi * hi].into_iter().fold(f32::INFINITY, f32::min) + b.lo
+    [r.lo * lo, r.lo * hi, r.hi * lo, r.hi * hi]
+        .into_iter()
+        .fold(f32::INFINITY, f32::min)
+        + b.lo
 }
 
 /// The largest taper factor over `u` in `lo..hi` and all times.
 pub fn taper_factor_max(pool: &ExprPool, base: E, rate: E, lo: f32, hi: f32) -> f32 {
     let b = pool.range(base);
     let r = pool.range(rate);
-    [r.lo * lo, r.lo * hi, r.hi * lo, r.hi * hi].into_iter().fold(f32::NEG_INFINITY, f32::max) + b.hi
+    [r.lo * lo, r.lo * hi, r.hi * lo, r.hi * hi]
+        .into_iter()
+        .fold(f32::NEG_INFINITY, f32::max)
+        + b.hi
 }

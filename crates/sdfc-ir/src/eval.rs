@@ -78,26 +78,40 @@ impl<'a> Frame<'a> {
     pub fn distance_of(&self, n: N, p: Vec3) -> f32 {
         let node = self.program.graph.node(n);
         match node {
-            Node::Union(c) => c.iter().map(|&c| self.distance_of(c, p)).fold(f32::INFINITY, f32::min),
-            Node::Intersection(c) => c.iter().map(|&c| self.distance_of(c, p)).fold(f32::NEG_INFINITY, f32::max),
+            Node::Union(c) => c
+                .iter()
+                .map(|&c| self.distance_of(c, p))
+                .fold(f32::INFINITY, f32::min),
+            Node::Intersection(c) => c
+                .iter()
+                .map(|&c| self.distance_of(c, p))
+                .fold(f32::NEG_INFINITY, f32::max),
             Node::Difference(c) => {
                 let first = self.distance_of(c[0], p);
-                c[1..].iter().fold(first, |a, &b| a.max(-self.distance_of(b, p)))
+                c[1..]
+                    .iter()
+                    .fold(first, |a, &b| a.max(-self.distance_of(b, p)))
             }
             Node::SmoothUnion { k, children } => {
                 let k = self.e(*k);
                 let first = self.distance_of(children[0], p);
-                children[1..].iter().fold(first, |a, &b| smooth_union(a, self.distance_of(b, p), k).0)
+                children[1..]
+                    .iter()
+                    .fold(first, |a, &b| smooth_union(a, self.distance_of(b, p), k).0)
             }
             Node::SmoothIntersection { k, children } => {
                 let k = self.e(*k);
                 let first = self.distance_of(children[0], p);
-                children[1..].iter().fold(first, |a, &b| -smooth_union(-a, -self.distance_of(b, p), k).0)
+                children[1..].iter().fold(first, |a, &b| {
+                    -smooth_union(-a, -self.distance_of(b, p), k).0
+                })
             }
             Node::SmoothDifference { k, children } => {
                 let k = self.e(*k);
                 let first = self.distance_of(children[0], p);
-                children[1..].iter().fold(first, |a, &b| -smooth_union(-a, self.distance_of(b, p), k).0)
+                children[1..].iter().fold(first, |a, &b| {
+                    -smooth_union(-a, self.distance_of(b, p), k).0
+                })
             }
             _ => {
                 if let Some(d) = self.leaf(node, p) {
@@ -162,15 +176,27 @@ impl<'a> Frame<'a> {
             Node::Stretch { s, child } => (p / self.v(s), child),
             Node::Repeat { period, child } => {
                 let s = self.v(period);
-                let q = Vec3::from(std::array::from_fn::<f32, 3, _>(|i| if s[i] > 0.0 { p[i] - s[i] * (p[i] / s[i]).round_ties_even() } else { p[i] }));
+                let q = Vec3::from(std::array::from_fn::<f32, 3, _>(|i| {
+                    if s[i] > 0.0 {
+                        p[i] - s[i] * (p[i] / s[i]).round_ties_even()
+                    } else {
+                        p[i]
+                    }
+                }));
                 (q, child)
             }
-            Node::RepeatLimited { period, count, child } => {
+            Node::RepeatLimited {
+                period,
+                count,
+                child,
+            } => {
                 let s = self.v(period);
                 let q = Vec3::from(std::array::from_fn::<f32, 3, _>(|i| {
                     let c = (count[i] as f32 - 1.0) * 0.5;
                     if count[i] > 1 {
-                        let id = (p[i] / s[i] + c).round_ties_even().clamp(0.0, count[i] as f32 - 1.0);
+                        let id = (p[i] / s[i] + c)
+                            .round_ties_even()
+                            .clamp(0.0, count[i] as f32 - 1.0);
                         p[i] - s[i] * (id - c)
                     } else {
                         p[i]
@@ -178,14 +204,29 @@ impl<'a> Frame<'a> {
                 }));
                 (q, child)
             }
-            Node::Mirror { axes, child } => (Vec3::from(std::array::from_fn::<f32, 3, _>(|i| if axes[i] { p[i].abs() } else { p[i] })), child),
-            Node::Twist { axis, rate, curve, child } => {
+            Node::Mirror { axes, child } => (
+                Vec3::from(std::array::from_fn::<f32, 3, _>(|i| {
+                    if axes[i] { p[i].abs() } else { p[i] }
+                })),
+                child,
+            ),
+            Node::Twist {
+                axis,
+                rate,
+                curve,
+                child,
+            } => {
                 let a = axis as usize;
                 let u = p[a];
                 let angle = self.e(rate) * u + self.e(curve) * u * u;
                 (rotate_across(p, a, angle), child)
             }
-            Node::Taper { axis, base, rate, child } => {
+            Node::Taper {
+                axis,
+                base,
+                rate,
+                child,
+            } => {
                 let a = axis as usize;
                 let f = self.e(base) + self.e(rate) * p[a];
                 let mut q = p * f;
@@ -216,7 +257,10 @@ impl<'a> Frame<'a> {
             Node::Onion { t, .. } => d.abs() - self.e(t),
             Node::Lipschitz { divisor, .. } => d / f32::from_bits(divisor),
             Node::Guard { lo, hi, pad, .. } => {
-                let (lo, hi) = (Vec3::from(lo.map(f32::from_bits)), Vec3::from(hi.map(f32::from_bits)));
+                let (lo, hi) = (
+                    Vec3::from(lo.map(f32::from_bits)),
+                    Vec3::from(hi.map(f32::from_bits)),
+                );
                 guard(p, lo, hi, f32::from_bits(pad), d)
             }
             _ => d,
@@ -258,12 +302,17 @@ impl<'a> Frame<'a> {
                 for &c in &c[1..] {
                     let s = self.sample_of(c, p, world, material);
                     if -s.d > best.d {
-                        best = Sample { d: -s.d, surface: s.surface };
+                        best = Sample {
+                            d: -s.d,
+                            surface: s.surface,
+                        };
                     }
                 }
                 best
             }
-            Node::SmoothUnion { k, children } | Node::SmoothIntersection { k, children } | Node::SmoothDifference { k, children } => {
+            Node::SmoothUnion { k, children }
+            | Node::SmoothIntersection { k, children }
+            | Node::SmoothDifference { k, children } => {
                 let k = self.e(*k);
                 let (sa, sb) = match node {
                     Node::SmoothUnion { .. } => (1.0, 1.0),
@@ -274,17 +323,26 @@ impl<'a> Frame<'a> {
                 for &c in &children[1..] {
                     let b = self.sample_of(c, p, world, material);
                     let (d, h) = smooth_union(sa * acc.d, sb * b.d, k);
-                    acc = Sample { d: sa * d, surface: Surface::mix(b.surface, acc.surface, h) };
+                    acc = Sample {
+                        d: sa * d,
+                        surface: Surface::mix(b.surface, acc.surface, h),
+                    };
                 }
                 acc
             }
             _ => {
                 if let Some(d) = self.leaf(node, p) {
-                    return Sample { d, surface: self.surface(material, world) };
+                    return Sample {
+                        d,
+                        surface: self.surface(material, world),
+                    };
                 }
                 let (q, child) = self.space(node, p).expect("non-leaf nodes map space");
                 let s = self.sample_of(child, q, world, material);
-                Sample { d: self.post(node, p, s.d), surface: s.surface }
+                Sample {
+                    d: self.post(node, p, s.d),
+                    surface: s.surface,
+                }
             }
         }
     }
@@ -294,16 +352,42 @@ impl<'a> Frame<'a> {
         let mat = &self.program.materials[m as usize];
         let albedo = match &mat.texture {
             None => Vec3::from(mat.color),
-            Some(Texture::DistanceBands { def, from, to, period, every, width, line }) => {
+            Some(Texture::DistanceBands {
+                def,
+                from,
+                to,
+                period,
+                every,
+                width,
+                line,
+            }) => {
                 let d = self.distance_of(self.program.defs[*def].node, p);
-                bands(d, Vec3::from(*from), Vec3::from(*to), *period, *every, *width, Vec3::from(*line))
+                bands(
+                    d,
+                    Vec3::from(*from),
+                    Vec3::from(*to),
+                    *period,
+                    *every,
+                    *width,
+                    Vec3::from(*line),
+                )
             }
             Some(Texture::Checker { size, other }) => {
                 let c = (p / *size).floor();
-                if (c.x + c.y + c.z).rem_euclid(2.0) < 0.5 { Vec3::from(mat.color) } else { Vec3::from(*other) }
+                if (c.x + c.y + c.z).rem_euclid(2.0) < 0.5 {
+                    Vec3::from(mat.color)
+                } else {
+                    Vec3::from(*other)
+                }
             }
         };
-        Surface { albedo, ambient: mat.ambient, diffuse: mat.diffuse, specular: mat.specular, shininess: mat.shininess }
+        Surface {
+            albedo,
+            ambient: mat.ambient,
+            diffuse: mat.diffuse,
+            specular: mat.specular,
+            shininess: mat.shininess,
+        }
     }
 }
 
@@ -349,7 +433,19 @@ pub fn guard(p: Vec3, lo: Vec3, hi: Vec3, pad: f32, d: f32) -> f32 {
 }
 
 /// Task 3's band colour at distance `d`.
-pub fn bands(d: f32, from: Vec3, to: Vec3, period: f32, every: f32, width: f32, line: Vec3) -> Vec3 {
+pub fn bands(
+    d: f32,
+    from: Vec3,
+    to: Vec3,
+    period: f32,
+    every: f32,
+    width: f32,
+    line: Vec3,
+) -> Vec3 {
     let m = |x: f32, y: f32| x - y * (x / y).floor();
-    if m(d, every) < width { line } else { from.lerp(to, m(d, period) / period) }
+    if m(d, every) < width {
+        line
+    } else {
+        from.lerp(to, m(d, period) / period)
+    }
 }

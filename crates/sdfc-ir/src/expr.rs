@@ -45,7 +45,11 @@ impl Default for ExprPool {
 impl ExprPool {
     /// An empty pool.
     pub fn new(fold: bool) -> Self {
-        ExprPool { nodes: vec![], index: HashMap::new(), fold }
+        ExprPool {
+            nodes: vec![],
+            index: HashMap::new(),
+            fold,
+        }
     }
 
     /// The node behind `e`.
@@ -118,6 +122,14 @@ impl ExprPool {
                 BinOp::Mul if self.is(b, -1.0) => return self.neg(a),
                 _ => {}
             }
+            // (x * c1) * c2 = x * (c1 * c2): keeps unit conversions such as degrees folded.
+            if let (BinOp::Mul, Some(c2), ENode::Bin(BinOp::Mul, x, c1)) =
+                (op, self.constant(b), self.node(a).clone())
+                && let Some(c1) = self.constant(c1)
+            {
+                let c = self.c(c1 * c2);
+                return self.mul(x, c);
+            }
         }
         self.intern(ENode::Bin(op, a, b))
     }
@@ -180,7 +192,11 @@ impl ExprPool {
 
     /// Evaluates a vector.
     pub fn eval3(&self, v: V3, time: f32) -> [f32; 3] {
-        [self.eval(v[0], time), self.eval(v[1], time), self.eval(v[2], time)]
+        [
+            self.eval(v[0], time),
+            self.eval(v[1], time),
+            self.eval(v[2], time),
+        ]
     }
 
     /// A range containing every value `e` takes over all times (possibly infinite).
@@ -197,8 +213,12 @@ impl ExprPool {
                 match op {
                     BinOp::Add => Interval::new(x.lo + y.lo, x.hi + y.hi),
                     BinOp::Sub => Interval::new(x.lo - y.hi, x.hi - y.lo),
-                    BinOp::Mul => Interval::hull(&[x.lo * y.lo, x.lo * y.hi, x.hi * y.lo, x.hi * y.hi]),
-                    BinOp::Div if y.lo > 0.0 || y.hi < 0.0 => Interval::hull(&[x.lo / y.lo, x.lo / y.hi, x.hi / y.lo, x.hi / y.hi]),
+                    BinOp::Mul => {
+                        Interval::hull(&[x.lo * y.lo, x.lo * y.hi, x.hi * y.lo, x.hi * y.hi])
+                    }
+                    BinOp::Div if y.lo > 0.0 || y.hi < 0.0 => {
+                        Interval::hull(&[x.lo / y.lo, x.lo / y.hi, x.hi / y.lo, x.hi / y.hi])
+                    }
                     BinOp::Div => Interval::everything(),
                 }
             }
@@ -218,7 +238,10 @@ impl ExprPool {
                     }
                     Func::Min => Interval::new(r[0].lo.min(r[1].lo), r[0].hi.min(r[1].hi)),
                     Func::Max => Interval::new(r[0].lo.max(r[1].lo), r[0].hi.max(r[1].hi)),
-                    Func::Clamp => Interval::new(r[0].lo.max(r[1].lo).min(r[2].hi), r[0].hi.max(r[1].lo).min(r[2].hi)),
+                    Func::Clamp => Interval::new(
+                        r[0].lo.max(r[1].lo).min(r[2].hi),
+                        r[0].hi.max(r[1].lo).min(r[2].hi),
+                    ),
                     Func::Sqrt => Interval::new(r[0].lo.max(0.0).sqrt(), r[0].hi.max(0.0).sqrt()),
                     Func::Floor => Interval::new(r[0].lo.floor(), r[0].hi.floor()),
                     Func::Fract | Func::Smoothstep => Interval::new(0.0, 1.0),
@@ -228,7 +251,11 @@ impl ExprPool {
                     Func::Mix => {
                         let t = r[2];
                         let ends = [r[0].lo, r[0].hi, r[1].lo, r[1].hi];
-                        if t.lo >= 0.0 && t.hi <= 1.0 { Interval::hull(&ends) } else { Interval::everything() }
+                        if t.lo >= 0.0 && t.hi <= 1.0 {
+                            Interval::hull(&ends)
+                        } else {
+                            Interval::everything()
+                        }
                     }
                     _ => Interval::everything(),
                 }
@@ -244,11 +271,15 @@ impl ExprPool {
 }
 
 fn trig_range(f: Func, x: Interval) -> Interval {
-    if !(x.hi - x.lo < std::f32::consts::TAU) || !x.lo.is_finite() {
+    if (x.hi - x.lo).is_nan() || x.hi - x.lo >= std::f32::consts::TAU || !x.lo.is_finite() {
         return Interval::new(-1.0, 1.0);
     }
     // Sample the ends and every extremum inside.
-    let shift = if f == Func::Cos { 0.0 } else { std::f32::consts::FRAC_PI_2 };
+    let shift = if f == Func::Cos {
+        0.0
+    } else {
+        std::f32::consts::FRAC_PI_2
+    };
     let mut vals = vec![f.apply(&[x.lo]), f.apply(&[x.hi])];
     let first = ((x.lo - shift) / std::f32::consts::PI).ceil() as i64;
     let last = ((x.hi - shift) / std::f32::consts::PI).floor() as i64;
@@ -270,7 +301,11 @@ pub struct Interval {
 impl Interval {
     /// `[lo, hi]`; NaN ends widen to everything.
     pub fn new(lo: f32, hi: f32) -> Self {
-        if lo.is_nan() || hi.is_nan() { Interval::everything() } else { Interval { lo, hi } }
+        if lo.is_nan() || hi.is_nan() {
+            Interval::everything()
+        } else {
+            Interval { lo, hi }
+        }
     }
 
     /// A single value.
@@ -280,7 +315,10 @@ impl Interval {
 
     /// All reals.
     pub fn everything() -> Self {
-        Interval { lo: f32::NEG_INFINITY, hi: f32::INFINITY }
+        Interval {
+            lo: f32::NEG_INFINITY,
+            hi: f32::INFINITY,
+        }
     }
 
     /// The smallest interval holding `vals`.
@@ -288,7 +326,37 @@ impl Interval {
         if vals.iter().any(|v| v.is_nan()) {
             return Interval::everything();
         }
-        Interval { lo: vals.iter().copied().fold(f32::INFINITY, f32::min), hi: vals.iter().copied().fold(f32::NEG_INFINITY, f32::max) }
+        Interval {
+            lo: vals.iter().copied().fold(f32::INFINITY, f32::min),
+            hi: vals.iter().copied().fold(f32::NEG_INFINITY, f32::max),
+        }
+    }
+}
+
+impl ExprPool {
+    /// How many expressions the pool holds.
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// Whether the pool is empty.
+    pub fn is_empty(&self) -> bool {
+        self.nodes.is_empty()
+    }
+
+    /// Evaluates `e` given the values of every earlier expression.
+    pub fn eval_with(&self, e: E, time: f32, earlier: &[f32]) -> f32 {
+        let v = |x: &E| earlier[x.0 as usize];
+        match self.node(e) {
+            ENode::Const(b) => f32::from_bits(*b),
+            ENode::Time => time,
+            ENode::Neg(a) => -v(a),
+            ENode::Bin(op, a, b) => op.apply(v(a), v(b)),
+            ENode::Call(f, args) => {
+                let vals: Vec<f32> = args.iter().map(v).collect();
+                f.apply(&vals)
+            }
+        }
     }
 }
 
@@ -339,33 +407,9 @@ mod tests {
         let q = p.c(0.25);
         let c = p.call(Func::Cos, vec![q]);
         assert_eq!(p.range(c), Interval::point(0.25f32.cos()));
-        assert_eq!(trig_range(Func::Sin, Interval::new(0.0, 2.0)), Interval::new(0.0, 1.0));
-    }
-}
-
-impl ExprPool {
-    /// How many expressions the pool holds.
-    pub fn len(&self) -> usize {
-        self.nodes.len()
-    }
-
-    /// Whether the pool is empty.
-    pub fn is_empty(&self) -> bool {
-        self.nodes.is_empty()
-    }
-
-    /// Evaluates `e` given the values of every earlier expression.
-    pub fn eval_with(&self, e: E, time: f32, earlier: &[f32]) -> f32 {
-        let v = |x: &E| earlier[x.0 as usize];
-        match self.node(e) {
-            ENode::Const(b) => f32::from_bits(*b),
-            ENode::Time => time,
-            ENode::Neg(a) => -v(a),
-            ENode::Bin(op, a, b) => op.apply(v(a), v(b)),
-            ENode::Call(f, args) => {
-                let vals: Vec<f32> = args.iter().map(v).collect();
-                f.apply(&vals)
-            }
-        }
+        assert_eq!(
+            trig_range(Func::Sin, Interval::new(0.0, 2.0)),
+            Interval::new(0.0, 1.0)
+        );
     }
 }

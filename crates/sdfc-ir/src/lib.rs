@@ -17,5 +17,11 @@ pub use program::*;
 
 /// Lowers a loaded scene with the default (optimising) options.
 pub fn compile(loaded: &sdfc_scene::Loaded) -> Result<Program, sdfc_scene::Diagnostic> {
-    lower(&loaded.scene, &loaded.path, &loaded.source, &loaded.name(), Options::default())
+    lower(
+        &loaded.scene,
+        &loaded.path,
+        &loaded.source,
+        &loaded.name(),
+        Options::default(),
+    )
 }

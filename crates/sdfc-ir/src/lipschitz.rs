@@ -16,19 +16,26 @@ pub fn shear_norm(d: f32, a: f32) -> f32 {
 /// `None` means the warp is not defined there (a taper factor reaching zero).
 pub fn warp_factor(pool: &ExprPool, node: &Node, region: &Aabb) -> Option<f32> {
     match *node {
-        Node::Twist { axis, rate, curve, .. } => {
+        Node::Twist {
+            axis, rate, curve, ..
+        } => {
             let a = axis as usize;
             let slope = pool.max_abs(rate) + 2.0 * pool.max_abs(curve) * region.reach(a);
             Some(shear_norm(1.0, slope * region.radius_about(a)))
         }
-        Node::Taper { axis, base, rate, .. } => {
+        Node::Taper {
+            axis, base, rate, ..
+        } => {
             let a = axis as usize;
             let f_min = taper_factor_min(pool, base, rate, region.lo[a], region.hi[a]);
-            if !(f_min > 0.0) {
+            if f_min.is_nan() || f_min <= 0.0 {
                 return None;
             }
             let f_max = taper_factor_max(pool, base, rate, region.lo[a], region.hi[a]);
-            Some(shear_norm(f_max, pool.max_abs(rate) * region.radius_about(a)))
+            Some(shear_norm(
+                f_max,
+                pool.max_abs(rate) * region.radius_about(a),
+            ))
         }
         Node::Bend { rate, .. } => Some(1.0 + pool.max_abs(rate) * region.radius_about(2)),
         _ => Some(1.0),
@@ -39,14 +46,21 @@ pub fn warp_factor(pool: &ExprPool, node: &Node, region: &Aabb) -> Option<f32> {
 pub fn lipschitz(graph: &Graph, pool: &ExprPool, bounds: &mut Bounds, n: N) -> f32 {
     let node = graph.node(n);
     let children = node.children();
-    let child_max = |bounds: &mut Bounds| children.iter().map(|&c| lipschitz(graph, pool, bounds, c)).fold(1.0f32, f32::max);
+    let child_max = |bounds: &mut Bounds| {
+        children
+            .iter()
+            .map(|&c| lipschitz(graph, pool, bounds, c))
+            .fold(1.0f32, f32::max)
+    };
     match node {
         Node::Twist { child, .. } | Node::Taper { child, .. } | Node::Bend { child, .. } => {
             let l = lipschitz(graph, pool, bounds, *child);
             let region = bounds.of(n);
             l * warp_factor(pool, node, &region).unwrap_or(f32::INFINITY)
         }
-        Node::Lipschitz { divisor, child } => lipschitz(graph, pool, bounds, *child) / f32::from_bits(*divisor),
+        Node::Lipschitz { divisor, child } => {
+            lipschitz(graph, pool, bounds, *child) / f32::from_bits(*divisor)
+        }
         Node::Guard { child, .. } => lipschitz(graph, pool, bounds, *child).max(1.0),
         _ if children.is_empty() => 1.0,
         _ => child_max(bounds),

@@ -26,7 +26,13 @@ impl Default for Options {
 }
 
 /// Lowers a checked scene; `source` is its text, for line numbers in comments.
-pub fn lower(scene: &Scene, path: &str, source: &str, name: &str, options: Options) -> Result<Program, Diagnostic> {
+pub fn lower(
+    scene: &Scene,
+    path: &str,
+    source: &str,
+    name: &str,
+    options: Options,
+) -> Result<Program, Diagnostic> {
     let mut l = Lowerer {
         scene,
         source,
@@ -70,7 +76,11 @@ impl Lowerer<'_> {
     }
 
     fn build(&mut self, node: Node) -> N {
-        if self.optimize { passes::build(&mut self.pool, &mut self.graph, node) } else { self.graph.intern(node) }
+        if self.optimize {
+            passes::build(&mut self.pool, &mut self.graph, node)
+        } else {
+            self.graph.intern(node)
+        }
     }
 
     fn expr(&mut self, e: &scene::expr::Expr) -> E {
@@ -98,15 +108,30 @@ impl Lowerer<'_> {
     }
 
     /// A scalar that must stay above `min` (or at least `min` when `inclusive`) at every time.
-    fn ranged(&mut self, s: &scene::Scalar, what: &str, min: f32, inclusive: bool) -> Result<E, Diagnostic> {
+    fn ranged(
+        &mut self,
+        s: &scene::Scalar,
+        what: &str,
+        min: f32,
+        inclusive: bool,
+    ) -> Result<E, Diagnostic> {
         let e = self.scalar(s);
         if s.expr.uses_time() {
             let r = self.pool.range(e);
             let ok = if inclusive { r.lo >= min } else { r.lo > min };
             if !ok {
-                return Err(value_error(s.span, format!("`{what}` can reach {} over time; it must stay {} {min}", r.lo, if inclusive { "at least" } else { "above" }))
-                    .with_label("depends on `time`")
-                    .with_help("keep the expression's range inside the allowed values, e.g. with max(...)"));
+                return Err(value_error(
+                    s.span,
+                    format!(
+                        "`{what}` can reach {} over time; it must stay {} {min}",
+                        r.lo,
+                        if inclusive { "at least" } else { "above" }
+                    ),
+                )
+                .with_label("depends on `time`")
+                .with_help(
+                    "keep the expression's range inside the allowed values, e.g. with max(...)",
+                ));
             }
         }
         Ok(e)
@@ -121,15 +146,25 @@ impl Lowerer<'_> {
     }
 
     fn positive3(&mut self, v: &scene::Vector, what: &str) -> Result<V3, Diagnostic> {
-        Ok([self.positive(&v.components[0], what)?, self.positive(&v.components[1], what)?, self.positive(&v.components[2], what)?])
+        Ok([
+            self.positive(&v.components[0], what)?,
+            self.positive(&v.components[1], what)?,
+            self.positive(&v.components[2], what)?,
+        ])
     }
 
     fn constant3(&mut self, v: &scene::Vector, what: &str) -> Result<[f32; 3], Diagnostic> {
-        v.as_constant().ok_or_else(|| value_error(v.span, format!("`{what}` must be constant")).with_label("depends on `time`"))
+        v.as_constant().ok_or_else(|| {
+            value_error(v.span, format!("`{what}` must be constant"))
+                .with_label("depends on `time`")
+        })
     }
 
     fn constant(&mut self, s: &scene::Scalar, what: &str) -> Result<f32, Diagnostic> {
-        s.as_constant().ok_or_else(|| value_error(s.span, format!("`{what}` must be constant")).with_label("depends on `time`"))
+        s.as_constant().ok_or_else(|| {
+            value_error(s.span, format!("`{what}` must be constant"))
+                .with_label("depends on `time`")
+        })
     }
 
     fn normalize(&mut self, v: V3) -> V3 {
@@ -150,6 +185,24 @@ impl Lowerer<'_> {
         let p = &mut self.pool;
         let c = p.call(Func::Cos, vec![angle]);
         let s = p.call(Func::Sin, vec![angle]);
+        // About a coordinate axis the matrix is written directly, so a moving angle stays short.
+        let unit = axis.map(|e| p.constant(e));
+        for k in 0..3 {
+            let mut e = [Some(0.0); 3];
+            e[k] = Some(1.0);
+            if unit == e {
+                let (one, zero) = (p.c(1.0), p.c(0.0));
+                let ns = p.neg(s);
+                let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+                let mut m = [zero; 9];
+                m[k * 3 + k] = one;
+                m[i * 3 + i] = c;
+                m[j * 3 + j] = c;
+                m[i * 3 + j] = ns;
+                m[j * 3 + i] = s;
+                return m;
+            }
+        }
         let one = p.c(1.0);
         let t = p.sub(one, c);
         let [x, y, z] = axis;
@@ -192,16 +245,31 @@ impl Lowerer<'_> {
         }
         let body = self.tree(tree)?;
         let index = self.defs.len();
-        let node = self.graph.intern(Node::Def { def: index as u32, child: body });
-        self.origins.insert(node, Origin { kind: "definition", line: self.line(tree.span) });
-        self.defs.push(Definition { name: name.to_string(), node });
+        let node = self.graph.intern(Node::Def {
+            def: index as u32,
+            child: body,
+        });
+        self.origins.insert(
+            node,
+            Origin {
+                kind: "definition",
+                line: self.line(tree.span),
+            },
+        );
+        self.defs.push(Definition {
+            name: name.to_string(),
+            node,
+        });
         self.def_index.insert(name.to_string(), index);
         Ok(node)
     }
 
     fn tree(&mut self, tree: &Tree) -> Result<N, Diagnostic> {
         let n = self.node(tree)?;
-        let origin = Origin { kind: tree.value.kind_name(), line: self.line(tree.span) };
+        let origin = Origin {
+            kind: tree.value.kind_name(),
+            line: self.line(tree.span),
+        };
         self.origins.entry(n).or_insert(origin);
         Ok(n)
     }
@@ -213,25 +281,68 @@ impl Lowerer<'_> {
     fn node(&mut self, tree: &Tree) -> Result<N, Diagnostic> {
         use scene::Node as S;
         let node = match &tree.value {
-            S::Sphere { radius } => Node::Sphere { r: self.positive(radius, "radius")? },
-            S::Cuboid { half_size } => Node::Box { h: self.positive3(half_size, "half_size")? },
-            S::CheapBox { half_size } => Node::CheapBox { h: self.positive3(half_size, "half_size")? },
-            S::RoundBox { half_size, radius } => Node::RoundBox { h: self.positive3(half_size, "half_size")?, r: self.ranged(radius, "radius", 0.0, true)? },
+            S::Sphere { radius } => Node::Sphere {
+                r: self.positive(radius, "radius")?,
+            },
+            S::Cuboid { half_size } => Node::Box {
+                h: self.positive3(half_size, "half_size")?,
+            },
+            S::CheapBox { half_size } => Node::CheapBox {
+                h: self.positive3(half_size, "half_size")?,
+            },
+            S::RoundBox { half_size, radius } => Node::RoundBox {
+                h: self.positive3(half_size, "half_size")?,
+                r: self.ranged(radius, "radius", 0.0, true)?,
+            },
             S::Plane { normal, offset } => {
                 let n = self.vector(normal);
-                Node::Plane { n: self.normalize(n), d: self.scalar(offset) }
+                Node::Plane {
+                    n: self.normalize(n),
+                    d: self.scalar(offset),
+                }
             }
-            S::Torus { major, minor, axis } => Node::Torus { major: self.positive(major, "major")?, minor: self.positive(minor, "minor")?, axis: axis.index() as u8 },
-            S::Cylinder { radius, half_height, axis } => Node::Cylinder { r: self.positive(radius, "radius")?, h: self.positive(half_height, "half_height")?, axis: axis.index() as u8 },
-            S::Capsule { radius, half_height, axis } => Node::Capsule { r: self.positive(radius, "radius")?, h: self.ranged(half_height, "half_height", 0.0, true)?, axis: axis.index() as u8 },
-            S::Ellipsoid { radii } => Node::Ellipsoid { radii: self.positive3(radii, "radii")? },
+            S::Torus { major, minor, axis } => Node::Torus {
+                major: self.positive(major, "major")?,
+                minor: self.positive(minor, "minor")?,
+                axis: axis.index() as u8,
+            },
+            S::Cylinder {
+                radius,
+                half_height,
+                axis,
+            } => Node::Cylinder {
+                r: self.positive(radius, "radius")?,
+                h: self.positive(half_height, "half_height")?,
+                axis: axis.index() as u8,
+            },
+            S::Capsule {
+                radius,
+                half_height,
+                axis,
+            } => Node::Capsule {
+                r: self.positive(radius, "radius")?,
+                h: self.ranged(half_height, "half_height", 0.0, true)?,
+                axis: axis.index() as u8,
+            },
+            S::Ellipsoid { radii } => Node::Ellipsoid {
+                radii: self.positive3(radii, "radii")?,
+            },
             S::Translate { by, child } => {
                 let child = self.tree(child)?;
                 let v = self.vector(by);
                 let t = v.map(|e| self.pool.neg(e));
-                Node::Transform { m: self.identity(), t, child }
+                Node::Transform {
+                    m: self.identity(),
+                    t,
+                    child,
+                }
             }
-            S::Rotate { axis, degrees, euler, child } => {
+            S::Rotate {
+                axis,
+                degrees,
+                euler,
+                child,
+            } => {
                 let child = self.tree(child)?;
                 let r = match (axis, degrees, euler) {
                     (Some(a), Some(d), _) => {
@@ -256,51 +367,105 @@ impl Lowerer<'_> {
                     _ => unreachable!("checked: Rotate has a complete form"),
                 };
                 // The child sees the inverse rotation, the transpose.
-                Node::Transform { m: Self::transpose(r), t: [self.pool.c(0.0); 3], child }
+                Node::Transform {
+                    m: Self::transpose(r),
+                    t: [self.pool.c(0.0); 3],
+                    child,
+                }
             }
             S::Scale { by, child } => {
                 let child = self.tree(child)?;
                 let s = self.positive3(by, "by")?;
-                if s[0] == s[1] && s[1] == s[2] { Node::Scale { s: s[0], child } } else { Node::Stretch { s, child } }
+                if s[0] == s[1] && s[1] == s[2] {
+                    Node::Scale { s: s[0], child }
+                } else {
+                    Node::Stretch { s, child }
+                }
             }
             S::Union(c) => Node::Union(self.children(c)?),
             S::Intersection(c) => Node::Intersection(self.children(c)?),
             S::Difference(c) => Node::Difference(self.children(c)?),
-            S::SmoothUnion { k, children } => Node::SmoothUnion { k: self.ranged(k, "k", 0.0, true)?, children: self.children(children)? },
-            S::SmoothIntersection { k, children } => Node::SmoothIntersection { k: self.ranged(k, "k", 0.0, true)?, children: self.children(children)? },
-            S::SmoothDifference { k, children } => Node::SmoothDifference { k: self.ranged(k, "k", 0.0, true)?, children: self.children(children)? },
-            S::Round { radius, child } => Node::Round { r: self.ranged(radius, "radius", 0.0, true)?, child: self.tree(child)? },
-            S::Onion { thickness, child } => Node::Onion { t: self.positive(thickness, "thickness")?, child: self.tree(child)? },
+            S::SmoothUnion { k, children } => Node::SmoothUnion {
+                k: self.ranged(k, "k", 0.0, true)?,
+                children: self.children(children)?,
+            },
+            S::SmoothIntersection { k, children } => Node::SmoothIntersection {
+                k: self.ranged(k, "k", 0.0, true)?,
+                children: self.children(children)?,
+            },
+            S::SmoothDifference { k, children } => Node::SmoothDifference {
+                k: self.ranged(k, "k", 0.0, true)?,
+                children: self.children(children)?,
+            },
+            S::Round { radius, child } => Node::Round {
+                r: self.ranged(radius, "radius", 0.0, true)?,
+                child: self.tree(child)?,
+            },
+            S::Onion { thickness, child } => Node::Onion {
+                t: self.positive(thickness, "thickness")?,
+                child: self.tree(child)?,
+            },
             S::Repeat { period, child } => {
                 let child = self.tree(child)?;
                 let p = self.vector(period);
                 self.fits_cell(child, p, None, period.span, tree.span)?;
                 Node::Repeat { period: p, child }
             }
-            S::RepeatLimited { period, count, child } => {
+            S::RepeatLimited {
+                period,
+                count,
+                child,
+            } => {
                 let child = self.tree(child)?;
                 let p = self.vector(period);
                 self.fits_cell(child, p, Some(count.value), period.span, tree.span)?;
-                Node::RepeatLimited { period: p, count: count.value, child }
+                Node::RepeatLimited {
+                    period: p,
+                    count: count.value,
+                    child,
+                }
             }
             S::Mirror { axes, child } => {
                 let mut a = [false; 3];
                 for x in &axes.value {
                     a[x.index()] = true;
                 }
-                Node::Mirror { axes: a, child: self.tree(child)? }
+                Node::Mirror {
+                    axes: a,
+                    child: self.tree(child)?,
+                }
             }
-            S::Twist { axis, rate, curve, child } => {
+            S::Twist {
+                axis,
+                rate,
+                curve,
+                child,
+            } => {
                 let child = self.tree(child)?;
                 let (r, c) = (self.scalar(rate), self.scalar(curve));
                 let (rate, curve) = (self.radians(r), self.radians(c));
-                let warp = self.build(Node::Twist { axis: axis.index() as u8, rate, curve, child });
+                let warp = self.build(Node::Twist {
+                    axis: axis.index() as u8,
+                    rate,
+                    curve,
+                    child,
+                });
                 return self.correct(warp, child, tree);
             }
-            S::Taper { axis, rate, base, child } => {
+            S::Taper {
+                axis,
+                rate,
+                base,
+                child,
+            } => {
                 let child = self.tree(child)?;
                 let (rate, base) = (self.scalar(rate), self.positive(base, "base")?);
-                let warp = self.build(Node::Taper { axis: axis.index() as u8, base, rate, child });
+                let warp = self.build(Node::Taper {
+                    axis: axis.index() as u8,
+                    base,
+                    rate,
+                    child,
+                });
                 return self.correct(warp, child, tree);
             }
             S::Bend { rate, child } => {
@@ -312,11 +477,24 @@ impl Lowerer<'_> {
             }
             S::Material { name, child } => {
                 let child = self.tree(child)?;
-                let index = self.materials.iter().position(|(n, _)| *n == name.value).expect("checked: material exists");
-                Node::Paint { material: index as u32, child }
+                let index = self
+                    .materials
+                    .iter()
+                    .position(|(n, _)| *n == name.value)
+                    .expect("checked: material exists");
+                Node::Paint {
+                    material: index as u32,
+                    child,
+                }
             }
             S::Ref(name) => {
-                let (_, body) = self.scene.defs.0.iter().find(|(k, _)| k.value == name.value).expect("checked: reference resolves");
+                let (_, body) = self
+                    .scene
+                    .defs
+                    .0
+                    .iter()
+                    .find(|(k, _)| k.value == name.value)
+                    .expect("checked: reference resolves");
                 return self.def(&name.value, body);
             }
         };
@@ -324,7 +502,14 @@ impl Lowerer<'_> {
     }
 
     /// Repetition is a valid bound only if the child stays inside its cell on repeated axes.
-    fn fits_cell(&mut self, child: N, period: V3, count: Option<[u32; 3]>, period_span: Span, span: Span) -> Result<(), Diagnostic> {
+    fn fits_cell(
+        &mut self,
+        child: N,
+        period: V3,
+        count: Option<[u32; 3]>,
+        period_span: Span,
+        span: Span,
+    ) -> Result<(), Diagnostic> {
         let b = Bounds::new(&self.graph, &self.pool).of(child);
         for i in 0..3 {
             let repeated = match count {
@@ -336,15 +521,26 @@ impl Lowerer<'_> {
             }
             let p = self.pool.range(period[i]);
             let axis = ["x", "y", "z"][i];
-            if !(p.lo > 0.0) {
-                return Err(value_error(period_span, format!("the {axis} period can reach {} over time; it must stay above 0", p.lo)));
+            if p.lo.is_nan() || p.lo <= 0.0 {
+                return Err(value_error(
+                    period_span,
+                    format!(
+                        "the {axis} period can reach {} over time; it must stay above 0",
+                        p.lo
+                    ),
+                ));
             }
             let half = 0.5 * p.lo;
             let reach = b.reach(i);
             if !reach.is_finite() {
-                return Err(value_error(span, format!("cannot repeat an unbounded shape along {axis}"))
-                    .with_label("the repeated shape is infinite along this axis")
-                    .with_help(format!("set the {axis} period to 0, or repeat a bounded shape")));
+                return Err(value_error(
+                    span,
+                    format!("cannot repeat an unbounded shape along {axis}"),
+                )
+                .with_label("the repeated shape is infinite along this axis")
+                .with_help(format!(
+                    "set the {axis} period to 0, or repeat a bounded shape"
+                )));
             }
             if reach > half * (1.0 + 1e-4) {
                 return Err(value_error(period_span, format!("the shape reaches {reach} from its centre along {axis}, beyond half the period ({half})"))
@@ -360,9 +556,15 @@ impl Lowerer<'_> {
         let mut bounds = Bounds::new(&self.graph, &self.pool);
         let child_bound = bounds.of(child);
         if !child_bound.is_finite() {
-            return Err(value_error(tree.span, format!("`{}` needs a bounded shape to work on", tree.value.kind_name()))
-                .with_label("the warped shape is infinite")
-                .with_help("warp bounded shapes, then union them with planes or repetitions"));
+            return Err(value_error(
+                tree.span,
+                format!(
+                    "`{}` needs a bounded shape to work on",
+                    tree.value.kind_name()
+                ),
+            )
+            .with_label("the warped shape is infinite")
+            .with_help("warp bounded shapes, then union them with planes or repetitions"));
         }
         let b = bounds.of(warp);
         let (_, half) = b.centre_half();
@@ -370,24 +572,63 @@ impl Lowerer<'_> {
         let region = b.expand(pad);
         let node = self.graph.node(warp).clone();
         let Some(factor) = warp_factor(&self.pool, &node, &region) else {
-            return Err(value_error(tree.span, "the taper factor `base + rate * u` reaches 0 or below on the shape".to_string())
-                .with_label("the shape would be turned inside out")
-                .with_help("lower `rate` or raise `base` so the factor stays positive across the shape"));
+            return Err(value_error(
+                tree.span,
+                "the taper factor `base + rate * u` reaches 0 or below on the shape".to_string(),
+            )
+            .with_label("the shape would be turned inside out")
+            .with_help(
+                "lower `rate` or raise `base` so the factor stays positive across the shape",
+            ));
         };
-        let l = factor * lipschitz(&self.graph, &self.pool, &mut Bounds::new(&self.graph, &self.pool), child);
+        let l = factor
+            * lipschitz(
+                &self.graph,
+                &self.pool,
+                &mut Bounds::new(&self.graph, &self.pool),
+                child,
+            );
         if !l.is_finite() || l > 1e6 {
-            return Err(value_error(tree.span, format!("the warp stretches space by a factor of {l}, too much to render")).with_help("use a smaller rate"));
+            return Err(value_error(
+                tree.span,
+                format!("the warp stretches space by a factor of {l}, too much to render"),
+            )
+            .with_help("use a smaller rate"));
         }
         if l <= 1.0 {
             return Ok(warp);
         }
-        let lip = self.build(Node::Lipschitz { divisor: l.to_bits(), child: warp });
-        Ok(self.build(Node::Guard { lo: b.lo.map(f32::to_bits), hi: b.hi.map(f32::to_bits), pad: pad.to_bits(), child: lip }))
+        let lip = self.build(Node::Lipschitz {
+            divisor: l.to_bits(),
+            child: warp,
+        });
+        Ok(self.build(Node::Guard {
+            lo: b.lo.map(f32::to_bits),
+            hi: b.hi.map(f32::to_bits),
+            pad: pad.to_bits(),
+            child: lip,
+        }))
     }
 
     fn materials(&mut self) -> Result<(), Diagnostic> {
-        let default = self.scene.materials.get("default").cloned().unwrap_or_default();
-        self.materials.push(("default".into(), Material { name: "default".into(), color: [1.0; 3], ambient: 0.0, diffuse: 0.0, specular: 0.0, shininess: 1.0, texture: None }));
+        let default = self
+            .scene
+            .materials
+            .get("default")
+            .cloned()
+            .unwrap_or_default();
+        self.materials.push((
+            "default".into(),
+            Material {
+                name: "default".into(),
+                color: [1.0; 3],
+                ambient: 0.0,
+                diffuse: 0.0,
+                specular: 0.0,
+                shininess: 1.0,
+                texture: None,
+            },
+        ));
         let mut all = vec![("default".to_string(), default)];
         for (k, m) in &self.scene.materials.0 {
             if k.value != "default" {
@@ -398,8 +639,22 @@ impl Lowerer<'_> {
         for (name, m) in all {
             let texture = match &m.texture {
                 None => None,
-                Some(scene::Texture::DistanceBands { to, from_color, to_color, period, line_every, line_width, line_color }) => {
-                    let (_, body) = self.scene.defs.0.iter().find(|(k, _)| k.value == to.value).expect("checked: definition exists");
+                Some(scene::Texture::DistanceBands {
+                    to,
+                    from_color,
+                    to_color,
+                    period,
+                    line_every,
+                    line_width,
+                    line_color,
+                }) => {
+                    let (_, body) = self
+                        .scene
+                        .defs
+                        .0
+                        .iter()
+                        .find(|(k, _)| k.value == to.value)
+                        .expect("checked: definition exists");
                     self.def(&to.value, body)?;
                     Some(Texture::DistanceBands {
                         def: self.def_index[&to.value],
@@ -411,7 +666,10 @@ impl Lowerer<'_> {
                         line: self.constant3(line_color, "line_color")?,
                     })
                 }
-                Some(scene::Texture::Checker { size, other }) => Some(Texture::Checker { size: self.constant(size, "size")?, other: self.constant3(other, "other")? }),
+                Some(scene::Texture::Checker { size, other }) => Some(Texture::Checker {
+                    size: self.constant(size, "size")?,
+                    other: self.constant3(other, "other")?,
+                }),
             };
             let mat = Material {
                 name: name.clone(),
@@ -430,7 +688,13 @@ impl Lowerer<'_> {
     fn program(mut self, root: N, path: &str, name: &str) -> Result<Program, Diagnostic> {
         let s = self.scene;
         let lights = match &s.lights {
-            None => vec![Light { kind: LightKind::Point { position: DEFAULT_LIGHT }, color: [1.0; 3], shadow: Shadow::None }],
+            None => vec![Light {
+                kind: LightKind::Point {
+                    position: DEFAULT_LIGHT,
+                },
+                color: [1.0; 3],
+                shadow: Shadow::None,
+            }],
             Some(ls) => ls.iter().map(|l| self.light(l)).collect::<Result<_, _>>()?,
         };
         let focus = focus_bound(&self.graph, &self.pool, root);
@@ -447,11 +711,17 @@ impl Lowerer<'_> {
             }
         }
         let wanted = s.camera.as_ref().map_or("angled", |c| c.value.as_str());
-        let screenshot_camera = cameras.iter().position(|(n, _)| n == wanted).expect("checked: camera exists");
+        let screenshot_camera = cameras
+            .iter()
+            .position(|(n, _)| n == wanted)
+            .expect("checked: camera exists");
         let background = match &s.background {
             scene::Background::Sky => Background::Sky,
             scene::Background::Color(c) => Background::Color(self.constant3(c, "color")?),
-            scene::Background::Gradient { top, bottom } => Background::Gradient { top: self.constant3(top, "top")?, bottom: self.constant3(bottom, "bottom")? },
+            scene::Background::Gradient { top, bottom } => Background::Gradient {
+                top: self.constant3(top, "top")?,
+                bottom: self.constant3(bottom, "bottom")?,
+            },
         };
         let settings = Settings {
             max_steps: s.render.max_steps.value,
@@ -481,7 +751,10 @@ impl Lowerer<'_> {
             Ok(match s {
                 scene::Shadow::None => Shadow::None,
                 scene::Shadow::Hard => Shadow::Hard,
-                scene::Shadow::Soft { k, improved } => Shadow::Soft { k: me.constant(k, "k")?, improved: *improved },
+                scene::Shadow::Soft { k, improved } => Shadow::Soft {
+                    k: me.constant(k, "k")?,
+                    improved: *improved,
+                },
             })
         };
         let unit = |v: [f32; 3]| {
@@ -489,8 +762,28 @@ impl Lowerer<'_> {
             v.map(|c| c / len)
         };
         let (kind, color, intensity, sh) = match l {
-            scene::Light::Point { position, color, intensity, shadow } => (LightKind::Point { position: self.constant3(position, "position")? }, color, intensity, shadow),
-            scene::Light::Spot { position, direction, angle, softness, color, intensity, shadow } => {
+            scene::Light::Point {
+                position,
+                color,
+                intensity,
+                shadow,
+            } => (
+                LightKind::Point {
+                    position: self.constant3(position, "position")?,
+                },
+                color,
+                intensity,
+                shadow,
+            ),
+            scene::Light::Spot {
+                position,
+                direction,
+                angle,
+                softness,
+                color,
+                intensity,
+                shadow,
+            } => {
                 let outer = self.constant(angle, "angle")?;
                 let soft = self.constant(softness, "softness")?.min(outer);
                 (
@@ -505,11 +798,27 @@ impl Lowerer<'_> {
                     shadow,
                 )
             }
-            scene::Light::Directional { direction, color, intensity, shadow } => (LightKind::Directional { direction: unit(self.constant3(direction, "direction")?) }, color, intensity, shadow),
+            scene::Light::Directional {
+                direction,
+                color,
+                intensity,
+                shadow,
+            } => (
+                LightKind::Directional {
+                    direction: unit(self.constant3(direction, "direction")?),
+                },
+                color,
+                intensity,
+                shadow,
+            ),
         };
         let c = self.constant3(color, "color")?;
         let i = self.constant(intensity, "intensity")?;
-        Ok(Light { kind, color: c.map(|x| x * i), shadow: shadow(sh, self)? })
+        Ok(Light {
+            kind,
+            color: c.map(|x| x * i),
+            shadow: shadow(sh, self)?,
+        })
     }
 }
 
@@ -534,7 +843,9 @@ fn focus_bound(graph: &Graph, pool: &ExprPool, root: N) -> Aabb {
                 let cb = bounds.of(*child);
                 if cb.is_finite() {
                     // Frame a few cells of an infinite field.
-                    finite = Some(finite.map_or(cb.expand(cb.radius()), |f| f.union(&cb.expand(cb.radius()))));
+                    finite = Some(
+                        finite.map_or(cb.expand(cb.radius()), |f| f.union(&cb.expand(cb.radius()))),
+                    );
                 }
             }
             _ => {}
@@ -551,7 +862,15 @@ fn presets(focus: &Aabb) -> Vec<(String, Camera)> {
     let dist = radius / (fov * 0.5).sin() * 1.05;
     let at = |d: [f32; 3]| {
         let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-        Camera { position: [0, 1, 2].map(|i| c[i] + d[i] / len * dist), target: c, fov_y: fov }
+        Camera {
+            position: [0, 1, 2].map(|i| c[i] + d[i] / len * dist),
+            target: c,
+            fov_y: fov,
+        }
     };
-    vec![("front".into(), at([0.0, 0.0, 1.0])), ("top".into(), at([0.0, 1.0, 0.0])), ("angled".into(), at([0.55, 0.5, 0.7]))]
+    vec![
+        ("front".into(), at([0.0, 0.0, 1.0])),
+        ("top".into(), at([0.0, 1.0, 0.0])),
+        ("angled".into(), at([0.55, 0.5, 0.7])),
+    ]
 }

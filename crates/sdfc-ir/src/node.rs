@@ -55,20 +55,39 @@ pub enum Node {
     /// Infinite repetition; a zero period leaves that axis alone.
     Repeat { period: V3, child: N },
     /// Repetition with `count` copies per axis, centred.
-    RepeatLimited { period: V3, count: [u32; 3], child: N },
+    RepeatLimited {
+        period: V3,
+        count: [u32; 3],
+        child: N,
+    },
     /// Folds the sign of the marked axes.
     Mirror { axes: [bool; 3], child: N },
     /// Rotation about `axis` by `rate * u + curve * u²` radians, u the coordinate on the axis.
-    Twist { axis: u8, rate: E, curve: E, child: N },
+    Twist {
+        axis: u8,
+        rate: E,
+        curve: E,
+        child: N,
+    },
     /// The coordinates across `axis` are multiplied by `base + rate * u`.
-    Taper { axis: u8, base: E, rate: E, child: N },
+    Taper {
+        axis: u8,
+        base: E,
+        rate: E,
+        child: N,
+    },
     /// Rotation in the xy plane by `rate * x` radians.
     Bend { rate: E, child: N },
     /// `f(p) / divisor`: the compiler's Lipschitz correction (stored as bits).
     Lipschitz { divisor: u32, child: N },
     /// `max(b, min(f, 2 pad - b))` with `b` the distance to the box `lo..hi`: keeps a corrected
     /// warp a valid bound far from the box, where its correction does not hold.
-    Guard { lo: [u32; 3], hi: [u32; 3], pad: u32, child: N },
+    Guard {
+        lo: [u32; 3],
+        hi: [u32; 3],
+        pad: u32,
+        child: N,
+    },
     /// Gives the subtree material `material` (an index into the program's materials).
     Paint { material: u32, child: N },
     /// The body of definition `def` (an index into the program's definitions).
@@ -95,9 +114,9 @@ impl Node {
             | Node::Paint { child, .. }
             | Node::Def { child, .. } => vec![*child],
             Node::Union(c) | Node::Intersection(c) | Node::Difference(c) => c.clone(),
-            Node::SmoothUnion { children, .. } | Node::SmoothIntersection { children, .. } | Node::SmoothDifference { children, .. } => {
-                children.clone()
-            }
+            Node::SmoothUnion { children, .. }
+            | Node::SmoothIntersection { children, .. }
+            | Node::SmoothDifference { children, .. } => children.clone(),
             _ => vec![],
         }
     }

@@ -194,7 +194,10 @@ pub struct Settings {
 impl Program {
     /// The camera called `name`.
     pub fn camera(&self, name: &str) -> Option<Camera> {
-        self.cameras.iter().find(|(n, _)| n == name).map(|(_, c)| *c)
+        self.cameras
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, c)| *c)
     }
 
     /// Whether anything in the field depends on time.

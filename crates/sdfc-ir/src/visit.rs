@@ -25,7 +25,9 @@ pub fn exprs_of(node: &Node, out: &mut Vec<E>) {
         }
         Node::Scale { s, .. } => out.push(*s),
         Node::Stretch { s, .. } => out.extend(s),
-        Node::SmoothUnion { k, .. } | Node::SmoothIntersection { k, .. } | Node::SmoothDifference { k, .. } => out.push(*k),
+        Node::SmoothUnion { k, .. }
+        | Node::SmoothIntersection { k, .. }
+        | Node::SmoothDifference { k, .. } => out.push(*k),
         Node::Round { r, .. } => out.push(*r),
         Node::Onion { t, .. } => out.push(*t),
         Node::Repeat { period, .. } | Node::RepeatLimited { period, .. } => out.extend(period),

@@ -6,7 +6,8 @@ use sdfc_ir::{Options, Program, lower};
 
 fn program(src: &str, optimize: bool) -> Program {
     let scene = sdfc_scene::parse_str(src).unwrap_or_else(|e| panic!("{src}: {e:?}"));
-    lower(&scene, "test.ron", src, "test", Options { optimize }).unwrap_or_else(|e| panic!("{src}: {e:?}"))
+    lower(&scene, "test.ron", src, "test", Options { optimize })
+        .unwrap_or_else(|e| panic!("{src}: {e:?}"))
 }
 
 /// Checks that the scene `root` has distance `expected` at each point.
@@ -17,46 +18,166 @@ fn check(root: &str, cases: &[([f32; 3], f32)]) {
         let f = Frame::new(&p, 0.0);
         for &(pt, want) in cases {
             let got = f.distance(Vec3::from(pt));
-            assert!((got - want).abs() < 1e-4, "{root} at {pt:?}: got {got}, want {want} (optimize {optimize})");
+            assert!(
+                (got - want).abs() < 1e-4,
+                "{root} at {pt:?}: got {got}, want {want} (optimize {optimize})"
+            );
         }
     }
 }
 
 #[test]
 fn primitives_match_analytic_distances() {
-    check("Sphere(radius: 2)", &[([0.0, 0.0, 0.0], -2.0), ([3.0, 0.0, 0.0], 1.0), ([0.0, 4.0, 3.0], 3.0)]);
-    check("Box(half_size: 1)", &[([2.0, 0.0, 0.0], 1.0), ([2.0, 2.0, 0.0], 2f32.sqrt()), ([0.0, 0.0, 0.0], -1.0), ([2.0, 2.0, 2.0], 3f32.sqrt())]);
-    check("CheapBox(half_size: 1)", &[([2.0, 2.0, 0.0], 1.0), ([2.0, 2.0, 2.0], 1.0)]);
-    check("Box(half_size: (1, 2, 3))", &[([0.0, 5.0, 0.0], 3.0), ([0.0, 0.0, -4.0], 1.0)]);
-    check("RoundBox(half_size: 1, radius: 0.5)", &[([2.0, 0.0, 0.0], 1.0), ([2.0, 2.0, 0.0], 1.5f32.hypot(1.5) - 0.5)]);
-    check("Plane(normal: (0, 1, 0), offset: -1)", &[([5.0, 0.0, 3.0], 1.0), ([0.0, -3.0, 0.0], -2.0)]);
-    check("Plane(normal: (0, 2, 0), offset: 1)", &[([0.0, 3.0, 0.0], 2.0)]);
-    check("Torus(major: 3, minor: 1)", &[([3.0, 0.0, 0.0], -1.0), ([0.0, 0.0, 0.0], 2.0), ([0.0, 2.0, 3.0], 1.0)]);
-    check("Torus(major: 3, minor: 1, axis: Z)", &[([3.0, 0.0, 0.0], -1.0), ([0.0, 3.0, 0.0], -1.0), ([0.0, 0.0, 3.0], 3f32.hypot(3.0) - 1.0)]);
-    check("Cylinder(radius: 1, half_height: 2)", &[([3.0, 0.0, 0.0], 2.0), ([0.0, 5.0, 0.0], 3.0), ([0.0, 0.0, 0.0], -1.0)]);
-    check("Capsule(radius: 1, half_height: 2)", &[([0.0, 5.0, 0.0], 2.0), ([3.0, 1.0, 0.0], 2.0)]);
+    check(
+        "Sphere(radius: 2)",
+        &[
+            ([0.0, 0.0, 0.0], -2.0),
+            ([3.0, 0.0, 0.0], 1.0),
+            ([0.0, 4.0, 3.0], 3.0),
+        ],
+    );
+    check(
+        "Box(half_size: 1)",
+        &[
+            ([2.0, 0.0, 0.0], 1.0),
+            ([2.0, 2.0, 0.0], 2f32.sqrt()),
+            ([0.0, 0.0, 0.0], -1.0),
+            ([2.0, 2.0, 2.0], 3f32.sqrt()),
+        ],
+    );
+    check(
+        "CheapBox(half_size: 1)",
+        &[([2.0, 2.0, 0.0], 1.0), ([2.0, 2.0, 2.0], 1.0)],
+    );
+    check(
+        "Box(half_size: (1, 2, 3))",
+        &[([0.0, 5.0, 0.0], 3.0), ([0.0, 0.0, -4.0], 1.0)],
+    );
+    check(
+        "RoundBox(half_size: 1, radius: 0.5)",
+        &[
+            ([2.0, 0.0, 0.0], 1.0),
+            ([2.0, 2.0, 0.0], 1.5f32.hypot(1.5) - 0.5),
+        ],
+    );
+    check(
+        "Plane(normal: (0, 1, 0), offset: -1)",
+        &[([5.0, 0.0, 3.0], 1.0), ([0.0, -3.0, 0.0], -2.0)],
+    );
+    check(
+        "Plane(normal: (0, 2, 0), offset: 1)",
+        &[([0.0, 3.0, 0.0], 2.0)],
+    );
+    check(
+        "Torus(major: 3, minor: 1)",
+        &[
+            ([3.0, 0.0, 0.0], -1.0),
+            ([0.0, 0.0, 0.0], 2.0),
+            ([0.0, 2.0, 3.0], 1.0),
+        ],
+    );
+    check(
+        "Torus(major: 3, minor: 1, axis: Z)",
+        &[
+            ([3.0, 0.0, 0.0], -1.0),
+            ([0.0, 3.0, 0.0], -1.0),
+            ([0.0, 0.0, 3.0], 3f32.hypot(3.0) - 1.0),
+        ],
+    );
+    check(
+        "Cylinder(radius: 1, half_height: 2)",
+        &[
+            ([3.0, 0.0, 0.0], 2.0),
+            ([0.0, 5.0, 0.0], 3.0),
+            ([0.0, 0.0, 0.0], -1.0),
+        ],
+    );
+    check(
+        "Capsule(radius: 1, half_height: 2)",
+        &[([0.0, 5.0, 0.0], 2.0), ([3.0, 1.0, 0.0], 2.0)],
+    );
     check("Ellipsoid(radii: 2)", &[([3.0, 0.0, 0.0], 1.0)]);
 }
 
 #[test]
 fn transforms_and_combinators() {
-    check("Translate(by: (1, 2, 3), child: Sphere(radius: 1))", &[([1.0, 2.0, 3.0], -1.0), ([1.0, 2.0, 5.0], 1.0)]);
-    check("Rotate(axis: (0, 0, 1), degrees: 90, child: Translate(by: (2, 0, 0), child: Sphere(radius: 0.5)))", &[([0.0, 2.0, 0.0], -0.5)]);
-    check("Rotate(euler: (0, 0, 90), child: Translate(by: (2, 0, 0), child: Sphere(radius: 0.5)))", &[([0.0, 2.0, 0.0], -0.5)]);
-    check("Scale(by: 2, child: Sphere(radius: 1))", &[([3.0, 0.0, 0.0], 1.0)]);
-    check("Scale(by: (2, 1, 1), child: Sphere(radius: 1))", &[([0.0, 3.0, 0.0], 2.0), ([2.0, 0.0, 0.0], 0.0)]);
-    check("Union([Sphere(radius: 1), Translate(by: (4, 0, 0), child: Sphere(radius: 1))])", &[([2.0, 0.0, 0.0], 1.0), ([4.0, 0.0, 0.0], -1.0)]);
-    check("Intersection([Sphere(radius: 2), Translate(by: (2, 0, 0), child: Sphere(radius: 2))])", &[([1.0, 0.0, 0.0], -1.0)]);
-    check("Difference([Sphere(radius: 2), Sphere(radius: 1)])", &[([0.0, 0.0, 0.0], 1.0), ([1.5, 0.0, 0.0], -0.5)]);
+    check(
+        "Translate(by: (1, 2, 3), child: Sphere(radius: 1))",
+        &[([1.0, 2.0, 3.0], -1.0), ([1.0, 2.0, 5.0], 1.0)],
+    );
+    check(
+        "Rotate(axis: (0, 0, 1), degrees: 90, child: Translate(by: (2, 0, 0), child: Sphere(radius: 0.5)))",
+        &[([0.0, 2.0, 0.0], -0.5)],
+    );
+    check(
+        "Rotate(euler: (0, 0, 90), child: Translate(by: (2, 0, 0), child: Sphere(radius: 0.5)))",
+        &[([0.0, 2.0, 0.0], -0.5)],
+    );
+    check(
+        "Scale(by: 2, child: Sphere(radius: 1))",
+        &[([3.0, 0.0, 0.0], 1.0)],
+    );
+    check(
+        "Scale(by: (2, 1, 1), child: Sphere(radius: 1))",
+        &[([0.0, 3.0, 0.0], 2.0), ([2.0, 0.0, 0.0], 0.0)],
+    );
+    check(
+        "Union([Sphere(radius: 1), Translate(by: (4, 0, 0), child: Sphere(radius: 1))])",
+        &[([2.0, 0.0, 0.0], 1.0), ([4.0, 0.0, 0.0], -1.0)],
+    );
+    check(
+        "Intersection([Sphere(radius: 2), Translate(by: (2, 0, 0), child: Sphere(radius: 2))])",
+        &[([1.0, 0.0, 0.0], -1.0)],
+    );
+    check(
+        "Difference([Sphere(radius: 2), Sphere(radius: 1)])",
+        &[([0.0, 0.0, 0.0], 1.0), ([1.5, 0.0, 0.0], -0.5)],
+    );
     // Smooth union with k = 0.2 of two touching spheres dips by k/4 where they are equal.
-    check("SmoothUnion(k: 0.2, children: [Translate(by: (-1, 0, 0), child: Sphere(radius: 1)), Translate(by: (1, 0, 0), child: Sphere(radius: 1))])", &[([0.0, 1.0, 0.0], 2f32.sqrt() - 1.0 - 0.05)]);
-    check("SmoothUnion(k: 0, children: [Sphere(radius: 1), Translate(by: (3, 0, 0), child: Sphere(radius: 1))])", &[([1.5, 0.0, 0.0], 0.5)]);
-    check("Round(radius: 0.5, child: Box(half_size: 1))", &[([2.0, 0.0, 0.0], 0.5)]);
-    check("Onion(thickness: 0.1, child: Sphere(radius: 1))", &[([0.0, 0.0, 0.0], 0.9), ([1.0, 0.0, 0.0], -0.1)]);
-    check("Repeat(period: (4, 0, 4), child: Sphere(radius: 1))", &[([8.0, 0.0, -4.0], -1.0), ([6.0, 0.0, 0.0], 1.0), ([0.0, 5.0, 0.0], 4.0)]);
-    check("RepeatLimited(period: 4, count: (3, 1, 1), child: Sphere(radius: 1))", &[([4.0, 0.0, 0.0], -1.0), ([-4.0, 0.0, 0.0], -1.0), ([10.0, 0.0, 0.0], 5.0)]);
-    check("RepeatLimited(period: 4, count: (2, 1, 1), child: Sphere(radius: 1))", &[([2.0, 0.0, 0.0], -1.0), ([-2.0, 0.0, 0.0], -1.0), ([0.0, 0.0, 0.0], 1.0)]);
-    check("Mirror(axes: [X], child: Translate(by: (2, 0, 0), child: Sphere(radius: 1)))", &[([-2.0, 0.0, 0.0], -1.0)]);
+    check(
+        "SmoothUnion(k: 0.2, children: [Translate(by: (-1, 0, 0), child: Sphere(radius: 1)), Translate(by: (1, 0, 0), child: Sphere(radius: 1))])",
+        &[([0.0, 1.0, 0.0], 2f32.sqrt() - 1.0 - 0.05)],
+    );
+    check(
+        "SmoothUnion(k: 0, children: [Sphere(radius: 1), Translate(by: (3, 0, 0), child: Sphere(radius: 1))])",
+        &[([1.5, 0.0, 0.0], 0.5)],
+    );
+    check(
+        "Round(radius: 0.5, child: Box(half_size: 1))",
+        &[([2.0, 0.0, 0.0], 0.5)],
+    );
+    check(
+        "Onion(thickness: 0.1, child: Sphere(radius: 1))",
+        &[([0.0, 0.0, 0.0], 0.9), ([1.0, 0.0, 0.0], -0.1)],
+    );
+    check(
+        "Repeat(period: (4, 0, 4), child: Sphere(radius: 1))",
+        &[
+            ([8.0, 0.0, -4.0], -1.0),
+            ([6.0, 0.0, 0.0], 1.0),
+            ([0.0, 5.0, 0.0], 4.0),
+        ],
+    );
+    check(
+        "RepeatLimited(period: 4, count: (3, 1, 1), child: Sphere(radius: 1))",
+        &[
+            ([4.0, 0.0, 0.0], -1.0),
+            ([-4.0, 0.0, 0.0], -1.0),
+            ([10.0, 0.0, 0.0], 5.0),
+        ],
+    );
+    check(
+        "RepeatLimited(period: 4, count: (2, 1, 1), child: Sphere(radius: 1))",
+        &[
+            ([2.0, 0.0, 0.0], -1.0),
+            ([-2.0, 0.0, 0.0], -1.0),
+            ([0.0, 0.0, 0.0], 1.0),
+        ],
+    );
+    check(
+        "Mirror(axes: [X], child: Translate(by: (2, 0, 0), child: Sphere(radius: 1)))",
+        &[([-2.0, 0.0, 0.0], -1.0)],
+    );
 }
 
 #[test]
@@ -77,11 +198,20 @@ fn identity_wrappers_fold_away() {
 
 #[test]
 fn chained_translations_merge_into_one() {
-    let p = program("Scene(root: Translate(by: (1, 0, 0), child: Translate(by: (0, 2, 0), child: Sphere(radius: 1))))", true);
+    let p = program(
+        "Scene(root: Translate(by: (1, 0, 0), child: Translate(by: (0, 2, 0), child: Sphere(radius: 1))))",
+        true,
+    );
     match p.graph.node(p.root) {
         sdfc_ir::node::Node::Transform { child, t, .. } => {
-            assert!(matches!(p.graph.node(*child), sdfc_ir::node::Node::Sphere { .. }));
-            assert_eq!(t.map(|e| p.pool.constant(e)), [Some(-1.0), Some(-2.0), Some(0.0)]);
+            assert!(matches!(
+                p.graph.node(*child),
+                sdfc_ir::node::Node::Sphere { .. }
+            ));
+            assert_eq!(
+                t.map(|e| p.pool.constant(e)),
+                [Some(-1.0), Some(-2.0), Some(0.0)]
+            );
         }
         other => panic!("expected one transform, got {other:?}"),
     }
@@ -89,9 +219,19 @@ fn chained_translations_merge_into_one() {
 
 #[test]
 fn a_definition_used_twice_is_one_node() {
-    let p = program("Scene(defs: {\"b\": Sphere(radius: 1)}, root: Union([Ref(\"b\"), Translate(by: (3, 0, 0), child: Ref(\"b\"))]))", true);
+    let p = program(
+        "Scene(defs: {\"b\": Sphere(radius: 1)}, root: Union([Ref(\"b\"), Translate(by: (3, 0, 0), child: Ref(\"b\"))]))",
+        true,
+    );
     assert_eq!(p.defs.len(), 1);
-    let uses = (0..p.graph.len() as u32).filter(|&i| p.graph.node(sdfc_ir::node::N(i)).children().contains(&p.defs[0].node)).count();
+    let uses = (0..p.graph.len() as u32)
+        .filter(|&i| {
+            p.graph
+                .node(sdfc_ir::node::N(i))
+                .children()
+                .contains(&p.defs[0].node)
+        })
+        .count();
     assert_eq!(uses, 2);
 }
 
@@ -104,13 +244,20 @@ fn materials_pick_the_nearer_child_and_textures_apply() {
     )"#;
     let p = program(src, true);
     let f = Frame::new(&p, 0.0);
-    assert_eq!(f.sample(Vec3::new(0.0, 1.0, 0.0)).surface.albedo, Vec3::new(1.0, 0.0, 0.0));
+    assert_eq!(
+        f.sample(Vec3::new(0.0, 1.0, 0.0)).surface.albedo,
+        Vec3::new(1.0, 0.0, 0.0)
+    );
     // On the floor at distance 1.5 from the ball: halfway through the band, no line.
     let on_floor = Vec3::new(2.5f32.powi(2).sub_sqrt(), -1.0, 0.0);
     let s = f.sample(on_floor);
     let d = on_floor.length() - 1.0;
     let expected = Vec3::new(0.4, 1.0, 0.4).lerp(Vec3::new(0.4, 0.4, 1.0), d.fract());
-    assert!((s.surface.albedo - expected).length() < 1e-4, "{:?} vs {expected:?}", s.surface.albedo);
+    assert!(
+        (s.surface.albedo - expected).length() < 1e-4,
+        "{:?} vs {expected:?}",
+        s.surface.albedo
+    );
 }
 
 trait SubSqrt {

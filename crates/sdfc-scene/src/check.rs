@@ -4,7 +4,9 @@
 use std::collections::HashMap;
 
 use crate::error::{Diagnostic, ErrorKind};
-use crate::schema::{Background, Light, Node, Render, Scalar, Scene, Shadow, Texture, Tree, Vector};
+use crate::schema::{
+    Background, Light, Node, Render, Scalar, Scene, Shadow, Texture, Tree, Vector,
+};
 use crate::span::Span;
 use crate::suggest::did_you_mean;
 
@@ -58,14 +60,22 @@ impl Checker<'_> {
     fn scalar(&mut self, s: &Scalar, what: &str, rule: Option<Rule>) {
         if let Some(at) = s.expr.constant_division_by_zero() {
             self.push(
-                Diagnostic::new(ErrorKind::Expression, at, format!("division by zero in `{what}`"))
-                    .with_label("this is always 0"),
+                Diagnostic::new(
+                    ErrorKind::Expression,
+                    at,
+                    format!("division by zero in `{what}`"),
+                )
+                .with_label("this is always 0"),
             );
             return;
         }
         let Some(v) = s.as_constant() else { return };
         if !v.is_finite() {
-            self.value_error(s.span, format!("`{what}` is not a finite number ({v})"), "evaluates to infinity or NaN".into());
+            self.value_error(
+                s.span,
+                format!("`{what}` is not a finite number ({v})"),
+                "evaluates to infinity or NaN".into(),
+            );
             return;
         }
         let Some(rule) = rule else { return };
@@ -75,7 +85,11 @@ impl Checker<'_> {
             Rule::Between(lo, hi) => (v > lo && v < hi, format!("between {lo} and {hi}")),
         };
         if !ok {
-            self.value_error(s.span, format!("`{what}` must be {expected}, found {v}"), format!("expected a value {expected}"));
+            self.value_error(
+                s.span,
+                format!("`{what}` must be {expected}, found {v}"),
+                format!("expected a value {expected}"),
+            );
         }
     }
 
@@ -84,7 +98,11 @@ impl Checker<'_> {
         // A splat shares one span: report it once.
         let splat = v.components.iter().all(|c| c.span == v.span);
         for (i, c) in v.components.iter().enumerate() {
-            let label = if splat { what.to_string() } else { format!("{what}.{}", names[i]) };
+            let label = if splat {
+                what.to_string()
+            } else {
+                format!("{what}.{}", names[i])
+            };
             let before = self.out.len();
             self.scalar(c, &label, rule);
             if splat && self.out.len() > before {
@@ -97,8 +115,12 @@ impl Checker<'_> {
         self.vector(v, what, None);
         if let Some(c) = v.as_constant() {
             let len = (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
-            if !(len > 1e-6) || !len.is_finite() {
-                self.value_error(v.span, format!("`{what}` must have a non-zero length"), "a direction cannot be (0, 0, 0)".into());
+            if len.is_nan() || len <= 1e-6 || !len.is_finite() {
+                self.value_error(
+                    v.span,
+                    format!("`{what}` must have a non-zero length"),
+                    "a direction cannot be (0, 0, 0)".into(),
+                );
             }
         }
     }
@@ -106,9 +128,13 @@ impl Checker<'_> {
     fn children(&mut self, kind: &str, children: &[Tree], span_of: Span) {
         if children.is_empty() {
             self.push(
-                Diagnostic::new(ErrorKind::Value, span_of, format!("`{kind}` needs at least one child"))
-                    .with_label("empty list")
-                    .with_help(format!("write `{kind}([a, b])`")),
+                Diagnostic::new(
+                    ErrorKind::Value,
+                    span_of,
+                    format!("`{kind}` needs at least one child"),
+                )
+                .with_label("empty list")
+                .with_help(format!("write `{kind}([a, b])`")),
             );
         }
     }
@@ -244,14 +270,33 @@ impl Checker<'_> {
         }
         let mut root_refs = vec![];
         collect_refs(&self.scene.root, &mut root_refs);
-        for (r, span) in refs_of.values().flatten().chain(root_refs.iter()).copied().collect::<Vec<_>>() {
+        for (r, span) in refs_of
+            .values()
+            .flatten()
+            .chain(root_refs.iter())
+            .copied()
+            .collect::<Vec<_>>()
+        {
             if !names.contains(&r) {
-                let mut d = Diagnostic::new(ErrorKind::Reference, span, format!("no definition named `{r}`"))
-                    .with_label("not a key of `defs`");
+                let mut d = Diagnostic::new(
+                    ErrorKind::Reference,
+                    span,
+                    format!("no definition named `{r}`"),
+                )
+                .with_label("not a key of `defs`");
                 d = match did_you_mean(r, &names) {
                     Some(s) => d.with_help(format!("did you mean `{s}`?")),
-                    None if names.is_empty() => d.with_help("add it under `defs: { \"name\": ... }`"),
-                    None => d.with_help(format!("the definitions are {}", names.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", "))),
+                    None if names.is_empty() => {
+                        d.with_help("add it under `defs: { \"name\": ... }`")
+                    }
+                    None => d.with_help(format!(
+                        "the definitions are {}",
+                        names
+                            .iter()
+                            .map(|n| format!("`{n}`"))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    )),
                 };
                 self.push(d);
             }
@@ -264,7 +309,13 @@ impl Checker<'_> {
         }
     }
 
-    fn visit<'s>(&mut self, name: &'s str, refs_of: &HashMap<&'s str, Vec<(&'s str, Span)>>, state: &mut HashMap<&'s str, u8>, path: &mut Vec<&'s str>) {
+    fn visit<'s>(
+        &mut self,
+        name: &'s str,
+        refs_of: &HashMap<&'s str, Vec<(&'s str, Span)>>,
+        state: &mut HashMap<&'s str, u8>,
+        path: &mut Vec<&'s str>,
+    ) {
         match state.get(name) {
             Some(2) => return,
             Some(1) => return,
@@ -278,9 +329,13 @@ impl Checker<'_> {
                 let mut cycle: Vec<&str> = path[start..].to_vec();
                 cycle.push(r);
                 self.push(
-                    Diagnostic::new(ErrorKind::Reference, span, format!("definition `{r}` refers to itself"))
-                        .with_label(format!("the cycle is {}", cycle.join(" → ")))
-                        .with_help("a shape cannot contain itself; use `Repeat` for repetition"),
+                    Diagnostic::new(
+                        ErrorKind::Reference,
+                        span,
+                        format!("definition `{r}` refers to itself"),
+                    )
+                    .with_label(format!("the cycle is {}", cycle.join(" → ")))
+                    .with_help("a shape cannot contain itself; use `Repeat` for repetition"),
                 );
             } else if refs_of.contains_key(r) {
                 self.visit(r, refs_of, state, path);
@@ -299,7 +354,12 @@ impl Checker<'_> {
         }
         for (name, span) in used {
             if !names.contains(&name) {
-                let mut d = Diagnostic::new(ErrorKind::Reference, span, format!("no material named `{name}`")).with_label("not a key of `materials`");
+                let mut d = Diagnostic::new(
+                    ErrorKind::Reference,
+                    span,
+                    format!("no material named `{name}`"),
+                )
+                .with_label("not a key of `materials`");
                 if let Some(s) = did_you_mean(name, &names) {
                     d = d.with_help(format!("did you mean `{s}`?"));
                 }
@@ -314,9 +374,22 @@ impl Checker<'_> {
             self.scalar(&m.specular, "specular", Some(Rule::NonNegative));
             self.scalar(&m.shininess, "shininess", Some(Rule::Positive));
             match &m.texture {
-                Some(Texture::DistanceBands { to, from_color, to_color, period, line_every, line_width, line_color }) => {
+                Some(Texture::DistanceBands {
+                    to,
+                    from_color,
+                    to_color,
+                    period,
+                    line_every,
+                    line_width,
+                    line_color,
+                }) => {
                     if !defs.contains(&to.value.as_str()) {
-                        let mut d = Diagnostic::new(ErrorKind::Reference, to.span, format!("no definition named `{}`", to.value)).with_label("the bands measure the distance to a key of `defs`");
+                        let mut d = Diagnostic::new(
+                            ErrorKind::Reference,
+                            to.span,
+                            format!("no definition named `{}`", to.value),
+                        )
+                        .with_label("the bands measure the distance to a key of `defs`");
                         if let Some(s) = did_you_mean(&to.value, &defs) {
                             d = d.with_help(format!("did you mean `{s}`?"));
                         }
@@ -341,18 +414,36 @@ impl Checker<'_> {
     fn lights(&mut self) {
         for light in self.scene.lights.iter().flatten() {
             let (color, intensity, shadow) = match light {
-                Light::Point { position, color, intensity, shadow } => {
+                Light::Point {
+                    position,
+                    color,
+                    intensity,
+                    shadow,
+                } => {
                     self.vector(position, "position", None);
                     (color, intensity, shadow)
                 }
-                Light::Spot { position, direction, angle, softness, color, intensity, shadow } => {
+                Light::Spot {
+                    position,
+                    direction,
+                    angle,
+                    softness,
+                    color,
+                    intensity,
+                    shadow,
+                } => {
                     self.vector(position, "position", None);
                     self.nonzero(direction, "direction");
                     self.scalar(angle, "angle", Some(Rule::Between(0.0, 90.0)));
                     self.scalar(softness, "softness", Some(Rule::NonNegative));
                     (color, intensity, shadow)
                 }
-                Light::Directional { direction, color, intensity, shadow } => {
+                Light::Directional {
+                    direction,
+                    color,
+                    intensity,
+                    shadow,
+                } => {
                     self.nonzero(direction, "direction");
                     (color, intensity, shadow)
                 }
@@ -374,9 +465,13 @@ impl Checker<'_> {
                 && p == t
             {
                 self.push(
-                    Diagnostic::new(ErrorKind::Value, cam.target.span, format!("camera `{}` looks at its own position", name.value))
-                        .with_label("the target equals the position")
-                        .with_help("move the target away from the eye"),
+                    Diagnostic::new(
+                        ErrorKind::Value,
+                        cam.target.span,
+                        format!("camera `{}` looks at its own position", name.value),
+                    )
+                    .with_label("the target equals the position")
+                    .with_help("move the target away from the eye"),
                 );
             }
         }
@@ -384,7 +479,12 @@ impl Checker<'_> {
             let mut names: Vec<&str> = CAMERA_PRESETS.to_vec();
             names.extend(self.scene.cameras.names());
             if !names.contains(&cam.value.as_str()) {
-                let mut d = Diagnostic::new(ErrorKind::Reference, cam.span, format!("no camera named `{}`", cam.value)).with_label("not a preset or a key of `cameras`");
+                let mut d = Diagnostic::new(
+                    ErrorKind::Reference,
+                    cam.span,
+                    format!("no camera named `{}`", cam.value),
+                )
+                .with_label("not a preset or a key of `cameras`");
                 d = match did_you_mean(&cam.value, &names) {
                     Some(s) => d.with_help(format!("did you mean `{s}`?")),
                     None => d.with_help(format!("the cameras are {}", names.join(", "))),
@@ -409,16 +509,27 @@ impl Checker<'_> {
         let steps = r.max_steps.value;
         if steps == 0 || steps > MAX_STEPS {
             self.push(
-                Diagnostic::new(ErrorKind::Value, r.max_steps.span, format!("`max_steps` must be from 1 to {MAX_STEPS}, found {steps}"))
-                    .with_label("out of range")
-                    .with_help("the tick uses 800"),
+                Diagnostic::new(
+                    ErrorKind::Value,
+                    r.max_steps.span,
+                    format!("`max_steps` must be from 1 to {MAX_STEPS}, found {steps}"),
+                )
+                .with_label("out of range")
+                .with_help("the tick uses 800"),
             );
         }
         self.scalar(&r.epsilon, "epsilon", Some(Rule::Between(0.0, 1.0)));
-        self.scalar(&r.max_distance, "max_distance", Some(Rule::Between(0.0, 1.0e6)));
+        self.scalar(
+            &r.max_distance,
+            "max_distance",
+            Some(Rule::Between(0.0, 1.0e6)),
+        );
         for s in [&r.epsilon, &r.max_distance] {
             if s.expr.uses_time() {
-                self.push(Diagnostic::new(ErrorKind::Value, s.span, "render settings must be constant").with_label("depends on `time`"));
+                self.push(
+                    Diagnostic::new(ErrorKind::Value, s.span, "render settings must be constant")
+                        .with_label("depends on `time`"),
+                );
             }
         }
     }

@@ -23,11 +23,18 @@ impl DeError {
     }
 
     fn at(self, span: Span) -> Self {
-        if self.1 { self } else { DeError(Diagnostic { span, ..self.0 }, true) }
+        if self.1 {
+            self
+        } else {
+            DeError(Diagnostic { span, ..self.0 }, true)
+        }
     }
 
     fn schema(msg: impl Into<String>) -> Self {
-        DeError(Diagnostic::new(ErrorKind::Schema, Span::default(), msg), false)
+        DeError(
+            Diagnostic::new(ErrorKind::Schema, Span::default(), msg),
+            false,
+        )
     }
 }
 
@@ -89,8 +96,12 @@ impl de::Error for DeError {
     }
 
     fn unknown_variant(variant: &str, expected: &'static [&'static str]) -> Self {
-        let mut d = Diagnostic::new(ErrorKind::Schema, Span::default(), format!("unknown name `{variant}`"))
-            .with_label(format!("expected one of {}", list(expected)));
+        let mut d = Diagnostic::new(
+            ErrorKind::Schema,
+            Span::default(),
+            format!("unknown name `{variant}`"),
+        )
+        .with_label(format!("expected one of {}", list(expected)));
         if let Some(s) = did_you_mean(variant, expected) {
             d = d.with_help(format!("did you mean `{s}`?"));
         }
@@ -98,7 +109,11 @@ impl de::Error for DeError {
     }
 
     fn unknown_field(field: &str, expected: &'static [&'static str]) -> Self {
-        let mut d = Diagnostic::new(ErrorKind::Schema, Span::default(), format!("unknown field `{field}`"));
+        let mut d = Diagnostic::new(
+            ErrorKind::Schema,
+            Span::default(),
+            format!("unknown field `{field}`"),
+        );
         d = if expected.is_empty() {
             d.with_label("this takes no fields")
         } else {
@@ -123,11 +138,21 @@ impl de::Error for DeError {
     }
 
     fn invalid_value(unexp: de::Unexpected, exp: &dyn de::Expected) -> Self {
-        DeError(Diagnostic::new(ErrorKind::Value, Span::default(), format!("expected {exp}, found {unexp}")), false)
+        DeError(
+            Diagnostic::new(
+                ErrorKind::Value,
+                Span::default(),
+                format!("expected {exp}, found {unexp}"),
+            ),
+            false,
+        )
     }
 
     fn invalid_length(len: usize, exp: &dyn de::Expected) -> Self {
-        DeError::schema(format!("expected {exp}, found {len} element{}", if len == 1 { "" } else { "s" }))
+        DeError::schema(format!(
+            "expected {exp}, found {len} element{}",
+            if len == 1 { "" } else { "s" }
+        ))
     }
 }
 
@@ -137,7 +162,11 @@ fn list(names: &[&str]) -> String {
         [one] => format!("`{one}`"),
         _ => {
             let shown: Vec<String> = names.iter().take(12).map(|n| format!("`{n}`")).collect();
-            let more = if names.len() > 12 { format!(", ... ({} in all)", names.len()) } else { String::new() };
+            let more = if names.len() > 12 {
+                format!(", ... ({} in all)", names.len())
+            } else {
+                String::new()
+            };
             format!("one of {}{more}", shown.join(", "))
         }
     }
@@ -154,8 +183,12 @@ pub struct ValueDe<'a>(pub &'a Value);
 
 fn type_error(v: &Value, expected: &str) -> DeError {
     DeError::located(
-        Diagnostic::new(ErrorKind::Schema, v.head_span(), format!("expected {expected}, found {}", v.describe()))
-            .with_label(format!("expected {expected}")),
+        Diagnostic::new(
+            ErrorKind::Schema,
+            v.head_span(),
+            format!("expected {expected}, found {}", v.describe()),
+        )
+        .with_label(format!("expected {expected}")),
     )
 }
 
@@ -174,11 +207,21 @@ macro_rules! int_method {
             let n = self.number()?;
             if n.fract() != 0.0 || n < <$t>::MIN as f64 || n > <$t>::MAX as f64 {
                 return Err(DeError::located(
-                    Diagnostic::new(ErrorKind::Value, self.0.span, format!("expected a whole number from {} to {}, found {n}", <$t>::MIN, <$t>::MAX))
-                        .with_label("not a whole number in range"),
+                    Diagnostic::new(
+                        ErrorKind::Value,
+                        self.0.span,
+                        format!(
+                            "expected a whole number from {} to {}, found {n}",
+                            <$t>::MIN,
+                            <$t>::MAX
+                        ),
+                    )
+                    .with_label("not a whole number in range"),
                 ));
             }
-            visitor.$visit(n as $t).map_err(|e: DeError| e.at(self.0.span))
+            visitor
+                .$visit(n as $t)
+                .map_err(|e: DeError| e.at(self.0.span))
         }
     };
 }
@@ -189,13 +232,21 @@ impl<'de> de::Deserializer<'de> for ValueDe<'_> {
     fn deserialize_any<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, DeError> {
         let v = self.0;
         let r = match &v.kind {
-            ValueKind::Number(n) if n.fract() == 0.0 && n.abs() < 9.0e15 => visitor.visit_i64(*n as i64),
+            ValueKind::Number(n) if n.fract() == 0.0 && n.abs() < 9.0e15 => {
+                visitor.visit_i64(*n as i64)
+            }
             ValueKind::Number(n) => visitor.visit_f64(*n),
             ValueKind::Str { text, .. } => visitor.visit_str(text),
             ValueKind::Bool(b) => visitor.visit_bool(*b),
             ValueKind::Ident(i) => visitor.visit_str(i),
-            ValueKind::Struct { body: Body::Tuple(items), .. } => visitor.visit_seq(Seq::new(items)),
-            ValueKind::Struct { body: Body::Named(fields), .. } => visitor.visit_map(Fields::new(fields)),
+            ValueKind::Struct {
+                body: Body::Tuple(items),
+                ..
+            } => visitor.visit_seq(Seq::new(items)),
+            ValueKind::Struct {
+                body: Body::Named(fields),
+                ..
+            } => visitor.visit_map(Fields::new(fields)),
             ValueKind::List(items) => visitor.visit_seq(Seq::new(items)),
             ValueKind::Map(entries) => visitor.visit_map(Entries::new(entries)),
         };
@@ -204,7 +255,9 @@ impl<'de> de::Deserializer<'de> for ValueDe<'_> {
 
     fn deserialize_bool<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, DeError> {
         match self.0.kind {
-            ValueKind::Bool(b) => visitor.visit_bool(b).map_err(|e: DeError| e.at(self.0.span)),
+            ValueKind::Bool(b) => visitor
+                .visit_bool(b)
+                .map_err(|e: DeError| e.at(self.0.span)),
             _ => Err(type_error(self.0, "`true` or `false`")),
         }
     }
@@ -233,7 +286,9 @@ impl<'de> de::Deserializer<'de> for ValueDe<'_> {
 
     fn deserialize_str<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, DeError> {
         match &self.0.kind {
-            ValueKind::Str { text, .. } => visitor.visit_str(text).map_err(|e: DeError| e.at(self.0.span)),
+            ValueKind::Str { text, .. } => visitor
+                .visit_str(text)
+                .map_err(|e: DeError| e.at(self.0.span)),
             _ => Err(type_error(self.0, "a string in double quotes")),
         }
     }
@@ -254,7 +309,10 @@ impl<'de> de::Deserializer<'de> for ValueDe<'_> {
         let v = self.0;
         let r = match &v.kind {
             ValueKind::Ident(i) if i == "None" => visitor.visit_none(),
-            ValueKind::Struct { name: Some(n), body: Body::Tuple(items) } if n.value == "Some" => match items.as_slice() {
+            ValueKind::Struct {
+                name: Some(n),
+                body: Body::Tuple(items),
+            } if n.value == "Some" => match items.as_slice() {
                 [inner] => visitor.visit_some(ValueDe(inner)),
                 _ => return Err(type_error(v, "`Some(value)` with exactly one value")),
             },
@@ -265,61 +323,102 @@ impl<'de> de::Deserializer<'de> for ValueDe<'_> {
 
     fn deserialize_unit<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, DeError> {
         match &self.0.kind {
-            ValueKind::Struct { name: None, body: Body::Tuple(items) } if items.is_empty() => visitor.visit_unit(),
+            ValueKind::Struct {
+                name: None,
+                body: Body::Tuple(items),
+            } if items.is_empty() => visitor.visit_unit(),
             _ => Err(type_error(self.0, "`()`")),
         }
     }
 
-    fn deserialize_unit_struct<V: Visitor<'de>>(self, name: &'static str, visitor: V) -> Result<V::Value, DeError> {
+    fn deserialize_unit_struct<V: Visitor<'de>>(
+        self,
+        name: &'static str,
+        visitor: V,
+    ) -> Result<V::Value, DeError> {
         match &self.0.kind {
             ValueKind::Ident(i) if i == name => visitor.visit_unit(),
             _ => self.deserialize_unit(visitor),
         }
     }
 
-    fn deserialize_newtype_struct<V: Visitor<'de>>(self, _name: &'static str, visitor: V) -> Result<V::Value, DeError> {
+    fn deserialize_newtype_struct<V: Visitor<'de>>(
+        self,
+        _name: &'static str,
+        visitor: V,
+    ) -> Result<V::Value, DeError> {
         visitor.visit_newtype_struct(self)
     }
 
     fn deserialize_seq<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, DeError> {
         let v = self.0;
         match &v.kind {
-            ValueKind::List(items) | ValueKind::Struct { name: None, body: Body::Tuple(items) } => {
-                visitor.visit_seq(Seq::new(items)).map_err(|e: DeError| e.at(v.head_span()))
-            }
+            ValueKind::List(items)
+            | ValueKind::Struct {
+                name: None,
+                body: Body::Tuple(items),
+            } => visitor
+                .visit_seq(Seq::new(items))
+                .map_err(|e: DeError| e.at(v.head_span())),
             _ => Err(type_error(v, "a list `[...]`")),
         }
     }
 
-    fn deserialize_tuple<V: Visitor<'de>>(self, len: usize, visitor: V) -> Result<V::Value, DeError> {
+    fn deserialize_tuple<V: Visitor<'de>>(
+        self,
+        len: usize,
+        visitor: V,
+    ) -> Result<V::Value, DeError> {
         let v = self.0;
         match &v.kind {
-            ValueKind::List(items) | ValueKind::Struct { name: None, body: Body::Tuple(items) } => {
+            ValueKind::List(items)
+            | ValueKind::Struct {
+                name: None,
+                body: Body::Tuple(items),
+            } => {
                 if items.len() != len {
                     return Err(DeError::located(
-                        Diagnostic::new(ErrorKind::Schema, v.head_span(), format!("expected a tuple of {len} elements, found {}", items.len()))
-                            .with_label(format!("expected {len} elements")),
+                        Diagnostic::new(
+                            ErrorKind::Schema,
+                            v.head_span(),
+                            format!("expected a tuple of {len} elements, found {}", items.len()),
+                        )
+                        .with_label(format!("expected {len} elements")),
                     ));
                 }
-                visitor.visit_seq(Seq::new(items)).map_err(|e: DeError| e.at(v.head_span()))
+                visitor
+                    .visit_seq(Seq::new(items))
+                    .map_err(|e: DeError| e.at(v.head_span()))
             }
             _ => Err(type_error(v, &format!("a tuple of {len} elements"))),
         }
     }
 
-    fn deserialize_tuple_struct<V: Visitor<'de>>(self, _name: &'static str, len: usize, visitor: V) -> Result<V::Value, DeError> {
+    fn deserialize_tuple_struct<V: Visitor<'de>>(
+        self,
+        _name: &'static str,
+        len: usize,
+        visitor: V,
+    ) -> Result<V::Value, DeError> {
         self.deserialize_tuple(len, visitor)
     }
 
     fn deserialize_map<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, DeError> {
         let v = self.0;
         match &v.kind {
-            ValueKind::Map(entries) => visitor.visit_map(Entries::new(entries)).map_err(|e: DeError| e.at(v.head_span())),
+            ValueKind::Map(entries) => visitor
+                .visit_map(Entries::new(entries))
+                .map_err(|e: DeError| e.at(v.head_span())),
             _ => Err(type_error(v, "a map `{\"name\": ...}`")),
         }
     }
 
-    fn deserialize_struct<V: Visitor<'de>>(self, name: &'static str, fields: &'static [&'static str], visitor: V) -> Result<V::Value, DeError> {
+    fn deserialize_struct<V: Visitor<'de>>(
+        self,
+        name: &'static str,
+        fields: &'static [&'static str],
+        visitor: V,
+    ) -> Result<V::Value, DeError> {
         let v = self.0;
         if name == SPANNED {
             return visitor.visit_map(SpannedAccess { value: v, state: 0 });
@@ -328,47 +427,84 @@ impl<'de> de::Deserializer<'de> for ValueDe<'_> {
             ValueKind::Struct { name: n, body } => {
                 if let Some(n) = n.as_ref().filter(|n| n.value != name) {
                     return Err(DeError::located(
-                        Diagnostic::new(ErrorKind::Schema, n.span, format!("expected `{name}(...)` here, found `{}(...)`", n.value))
-                            .with_label(format!("expected `{name}` or a bare `(...)`")),
+                        Diagnostic::new(
+                            ErrorKind::Schema,
+                            n.span,
+                            format!("expected `{name}(...)` here, found `{}(...)`", n.value),
+                        )
+                        .with_label(format!("expected `{name}` or a bare `(...)`")),
                     ));
                 }
                 match body {
                     Body::Named(fs) => visitor.visit_map(Fields::new(fs)),
                     Body::Tuple(items) if items.is_empty() => visitor.visit_map(Fields::new(&[])),
                     Body::Tuple(_) => {
-                        return Err(type_error(v, &format!("named fields `({}: ...)`", fields.first().unwrap_or(&"field"))));
+                        return Err(type_error(
+                            v,
+                            &format!(
+                                "named fields `({}: ...)`",
+                                fields.first().unwrap_or(&"field")
+                            ),
+                        ));
                     }
                 }
             }
             ValueKind::Ident(i) if i == name => visitor.visit_map(Fields::new(&[])),
-            _ => return Err(type_error(v, &format!("`({}: ...)`", fields.first().unwrap_or(&"field")))),
+            _ => {
+                return Err(type_error(
+                    v,
+                    &format!("`({}: ...)`", fields.first().unwrap_or(&"field")),
+                ));
+            }
         };
         r.map_err(|e: DeError| in_context(e, name).at(v.head_span()))
     }
 
-    fn deserialize_enum<V: Visitor<'de>>(self, _name: &'static str, variants: &'static [&'static str], visitor: V) -> Result<V::Value, DeError> {
+    fn deserialize_enum<V: Visitor<'de>>(
+        self,
+        _name: &'static str,
+        variants: &'static [&'static str],
+        visitor: V,
+    ) -> Result<V::Value, DeError> {
         let v = self.0;
         let (tag, body) = match &v.kind {
             ValueKind::Ident(i) => (Spanned::new(i.as_str(), v.span), None),
             ValueKind::Str { text, .. } => (Spanned::new(text.as_str(), v.span), None),
-            ValueKind::Struct { name: Some(n), body } => (Spanned::new(n.value.as_str(), n.span), Some(body)),
+            ValueKind::Struct {
+                name: Some(n),
+                body,
+            } => (Spanned::new(n.value.as_str(), n.span), Some(body)),
             _ => {
                 let shown = list(variants);
                 return Err(DeError::located(
-                    Diagnostic::new(ErrorKind::Schema, v.head_span(), format!("expected a named value such as `{}(...)`, found {}", variants.first().unwrap_or(&"Name"), v.describe()))
-                        .with_label(format!("expected {shown}")),
+                    Diagnostic::new(
+                        ErrorKind::Schema,
+                        v.head_span(),
+                        format!(
+                            "expected a named value such as `{}(...)`, found {}",
+                            variants.first().unwrap_or(&"Name"),
+                            v.describe()
+                        ),
+                    )
+                    .with_label(format!("expected {shown}")),
                 ));
             }
         };
         let name = tag.value;
         visitor
-            .visit_enum(Variant { tag, body, whole: v })
+            .visit_enum(Variant {
+                tag,
+                body,
+                whole: v,
+            })
             .map_err(|e: DeError| in_context(e, name).at(v.head_span()))
     }
 
     fn deserialize_identifier<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, DeError> {
         match &self.0.kind {
-            ValueKind::Ident(s) | ValueKind::Str { text: s, .. } => visitor.visit_str(s).map_err(|e: DeError| e.at(self.0.span)),
+            ValueKind::Ident(s) | ValueKind::Str { text: s, .. } => {
+                visitor.visit_str(s).map_err(|e: DeError| e.at(self.0.span))
+            }
             _ => Err(type_error(self.0, "a name")),
         }
     }
@@ -382,7 +518,14 @@ impl<'de> de::Deserializer<'de> for ValueDe<'_> {
 fn in_context(e: DeError, name: &str) -> DeError {
     if !e.1 && e.0.message.starts_with("missing field") && !e.0.message.contains(" in `") {
         let msg = format!("{} in `{name}(...)`", e.0.message);
-        DeError(Diagnostic { message: msg, ..e.0 }, false).label_if_none("this needs the missing field")
+        DeError(
+            Diagnostic {
+                message: msg,
+                ..e.0
+            },
+            false,
+        )
+        .label_if_none("this needs the missing field")
     } else {
         e
     }
@@ -420,16 +563,24 @@ struct Seq<'a> {
 
 impl<'a> Seq<'a> {
     fn new(items: &'a [Value]) -> Self {
-        Seq { items: items.iter() }
+        Seq {
+            items: items.iter(),
+        }
     }
 }
 
 impl<'de> de::SeqAccess<'de> for Seq<'_> {
     type Error = DeError;
 
-    fn next_element_seed<T: DeserializeSeed<'de>>(&mut self, seed: T) -> Result<Option<T::Value>, DeError> {
+    fn next_element_seed<T: DeserializeSeed<'de>>(
+        &mut self,
+        seed: T,
+    ) -> Result<Option<T::Value>, DeError> {
         match self.items.next() {
-            Some(v) => seed.deserialize(ValueDe(v)).map(Some).map_err(|e: DeError| e.at(v.head_span())),
+            Some(v) => seed
+                .deserialize(ValueDe(v))
+                .map(Some)
+                .map_err(|e: DeError| e.at(v.head_span())),
             None => Ok(None),
         }
     }
@@ -446,14 +597,20 @@ struct Fields<'a> {
 
 impl<'a> Fields<'a> {
     fn new(fields: &'a [(Spanned<String>, Value)]) -> Self {
-        Fields { fields: fields.iter(), value: None }
+        Fields {
+            fields: fields.iter(),
+            value: None,
+        }
     }
 }
 
 impl<'de> de::MapAccess<'de> for Fields<'_> {
     type Error = DeError;
 
-    fn next_key_seed<K: DeserializeSeed<'de>>(&mut self, seed: K) -> Result<Option<K::Value>, DeError> {
+    fn next_key_seed<K: DeserializeSeed<'de>>(
+        &mut self,
+        seed: K,
+    ) -> Result<Option<K::Value>, DeError> {
         match self.fields.next() {
             Some((k, v)) => {
                 self.value = Some(v);
@@ -464,8 +621,12 @@ impl<'de> de::MapAccess<'de> for Fields<'_> {
     }
 
     fn next_value_seed<T: DeserializeSeed<'de>>(&mut self, seed: T) -> Result<T::Value, DeError> {
-        let v = self.value.take().expect("serde asks for a value after its key");
-        seed.deserialize(ValueDe(v)).map_err(|e: DeError| e.at(v.head_span()))
+        let v = self
+            .value
+            .take()
+            .expect("serde asks for a value after its key");
+        seed.deserialize(ValueDe(v))
+            .map_err(|e: DeError| e.at(v.head_span()))
     }
 }
 
@@ -476,26 +637,38 @@ struct Entries<'a> {
 
 impl<'a> Entries<'a> {
     fn new(entries: &'a [(Value, Value)]) -> Self {
-        Entries { entries: entries.iter(), value: None }
+        Entries {
+            entries: entries.iter(),
+            value: None,
+        }
     }
 }
 
 impl<'de> de::MapAccess<'de> for Entries<'_> {
     type Error = DeError;
 
-    fn next_key_seed<K: DeserializeSeed<'de>>(&mut self, seed: K) -> Result<Option<K::Value>, DeError> {
+    fn next_key_seed<K: DeserializeSeed<'de>>(
+        &mut self,
+        seed: K,
+    ) -> Result<Option<K::Value>, DeError> {
         match self.entries.next() {
             Some((k, v)) => {
                 self.value = Some(v);
-                seed.deserialize(ValueDe(k)).map(Some).map_err(|e: DeError| e.at(k.span))
+                seed.deserialize(ValueDe(k))
+                    .map(Some)
+                    .map_err(|e: DeError| e.at(k.span))
             }
             None => Ok(None),
         }
     }
 
     fn next_value_seed<T: DeserializeSeed<'de>>(&mut self, seed: T) -> Result<T::Value, DeError> {
-        let v = self.value.take().expect("serde asks for a value after its key");
-        seed.deserialize(ValueDe(v)).map_err(|e: DeError| e.at(v.head_span()))
+        let v = self
+            .value
+            .take()
+            .expect("serde asks for a value after its key");
+        seed.deserialize(ValueDe(v))
+            .map_err(|e: DeError| e.at(v.head_span()))
     }
 }
 
@@ -507,7 +680,10 @@ struct SpannedAccess<'a> {
 impl<'de> de::MapAccess<'de> for SpannedAccess<'_> {
     type Error = DeError;
 
-    fn next_key_seed<K: DeserializeSeed<'de>>(&mut self, seed: K) -> Result<Option<K::Value>, DeError> {
+    fn next_key_seed<K: DeserializeSeed<'de>>(
+        &mut self,
+        seed: K,
+    ) -> Result<Option<K::Value>, DeError> {
         let key = match self.state {
             0 => SPANNED_FIELDS[0],
             1 => SPANNED_FIELDS[1],
@@ -537,9 +713,19 @@ impl<'de, 'a> de::EnumAccess<'de> for Variant<'a> {
     type Error = DeError;
     type Variant = Payload<'a>;
 
-    fn variant_seed<V: DeserializeSeed<'de>>(self, seed: V) -> Result<(V::Value, Payload<'a>), DeError> {
+    fn variant_seed<V: DeserializeSeed<'de>>(
+        self,
+        seed: V,
+    ) -> Result<(V::Value, Payload<'a>), DeError> {
         let tag = seed.deserialize(Name(self.tag.value, self.tag.span))?;
-        Ok((tag, Payload { tag: self.tag, body: self.body, whole: self.whole }))
+        Ok((
+            tag,
+            Payload {
+                tag: self.tag,
+                body: self.body,
+                whole: self.whole,
+            },
+        ))
     }
 }
 
@@ -552,8 +738,12 @@ struct Payload<'a> {
 impl Payload<'_> {
     fn needs_args(&self, example: &str) -> DeError {
         DeError::located(
-            Diagnostic::new(ErrorKind::Schema, self.tag.span, format!("`{}` needs arguments", self.tag.value))
-                .with_label(format!("write `{}{example}`", self.tag.value)),
+            Diagnostic::new(
+                ErrorKind::Schema,
+                self.tag.span,
+                format!("`{}` needs arguments", self.tag.value),
+            )
+            .with_label(format!("write `{}{example}`", self.tag.value)),
         )
     }
 }
@@ -566,8 +756,12 @@ impl<'de> de::VariantAccess<'de> for Payload<'_> {
             None => Ok(()),
             Some(Body::Tuple(items)) if items.is_empty() => Ok(()),
             Some(_) => Err(DeError::located(
-                Diagnostic::new(ErrorKind::Schema, self.tag.span, format!("`{}` takes no arguments", self.tag.value))
-                    .with_label(format!("write just `{}`", self.tag.value)),
+                Diagnostic::new(
+                    ErrorKind::Schema,
+                    self.tag.span,
+                    format!("`{}` takes no arguments", self.tag.value),
+                )
+                .with_label(format!("write just `{}`", self.tag.value)),
             )),
         }
     }
@@ -579,10 +773,14 @@ impl<'de> de::VariantAccess<'de> for Payload<'_> {
             // `Point(position: ...)`: the payload struct's fields written directly in the variant.
             Some(Body::Named(_)) | Some(Body::Tuple(_)) => {
                 let inner = Value {
-                    kind: ValueKind::Struct { name: None, body: self.body.cloned().expect("matched Some") },
+                    kind: ValueKind::Struct {
+                        name: None,
+                        body: self.body.cloned().expect("matched Some"),
+                    },
                     span: self.whole.span,
                 };
-                seed.deserialize(ValueDe(&inner)).map_err(|e: DeError| e.at(self.tag.span))
+                seed.deserialize(ValueDe(&inner))
+                    .map_err(|e: DeError| e.at(self.tag.span))
             }
         }
     }
@@ -591,26 +789,54 @@ impl<'de> de::VariantAccess<'de> for Payload<'_> {
         match self.body {
             Some(Body::Tuple(items)) if items.len() == len => visitor.visit_seq(Seq::new(items)),
             Some(Body::Tuple(items)) => Err(DeError::located(
-                Diagnostic::new(ErrorKind::Schema, self.tag.span, format!("`{}` takes {len} arguments, found {}", self.tag.value, items.len()))
-                    .with_label(format!("expected {len} arguments")),
+                Diagnostic::new(
+                    ErrorKind::Schema,
+                    self.tag.span,
+                    format!(
+                        "`{}` takes {len} arguments, found {}",
+                        self.tag.value,
+                        items.len()
+                    ),
+                )
+                .with_label(format!("expected {len} arguments")),
             )),
             _ => Err(self.needs_args("(a, b, ...)")),
         }
     }
 
-    fn struct_variant<V: Visitor<'de>>(self, fields: &'static [&'static str], visitor: V) -> Result<V::Value, DeError> {
+    fn struct_variant<V: Visitor<'de>>(
+        self,
+        fields: &'static [&'static str],
+        visitor: V,
+    ) -> Result<V::Value, DeError> {
         match self.body {
             Some(Body::Named(fs)) => visitor.visit_map(Fields::new(fs)),
             Some(Body::Tuple(items)) if items.is_empty() => visitor.visit_map(Fields::new(&[])),
             Some(Body::Tuple(_)) => Err(DeError::located(
-                Diagnostic::new(ErrorKind::Schema, self.tag.span, format!("`{}` takes named fields", self.tag.value))
-                    .with_label(format!("write `{}({}: ...)`", self.tag.value, fields.first().unwrap_or(&"field")))
-                    .with_help(format!("its fields are {}", list(fields))),
+                Diagnostic::new(
+                    ErrorKind::Schema,
+                    self.tag.span,
+                    format!("`{}` takes named fields", self.tag.value),
+                )
+                .with_label(format!(
+                    "write `{}({}: ...)`",
+                    self.tag.value,
+                    fields.first().unwrap_or(&"field")
+                ))
+                .with_help(format!("its fields are {}", list(fields))),
             )),
             None => Err(DeError::located(
-                Diagnostic::new(ErrorKind::Schema, self.tag.span, format!("`{}` needs its fields", self.tag.value))
-                    .with_label(format!("write `{}({}: ...)`", self.tag.value, fields.first().unwrap_or(&"field")))
-                    .with_help(format!("its fields are {}", list(fields))),
+                Diagnostic::new(
+                    ErrorKind::Schema,
+                    self.tag.span,
+                    format!("`{}` needs its fields", self.tag.value),
+                )
+                .with_label(format!(
+                    "write `{}({}: ...)`",
+                    self.tag.value,
+                    fields.first().unwrap_or(&"field")
+                ))
+                .with_help(format!("its fields are {}", list(fields))),
             )),
         }
     }
@@ -635,7 +861,8 @@ impl<'de, T: de::Deserialize<'de>> de::Deserialize<'de> for Spanned<T> {
                         _ => value = Some(map.next_value()?),
                     }
                 }
-                let value = value.ok_or_else(|| de::Error::custom("internal: spanned value missing"))?;
+                let value =
+                    value.ok_or_else(|| de::Error::custom("internal: spanned value missing"))?;
                 Ok(Spanned::new(value, Span::new(start as usize, end as usize)))
             }
         }

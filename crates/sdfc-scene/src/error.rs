@@ -38,7 +38,13 @@ pub struct Diagnostic {
 impl Diagnostic {
     /// A diagnostic of `kind` at `span`.
     pub fn new(kind: ErrorKind, span: Span, message: impl Into<String>) -> Self {
-        Diagnostic { kind, message: message.into(), span, label: None, help: None }
+        Diagnostic {
+            kind,
+            message: message.into(),
+            span,
+            label: None,
+            help: None,
+        }
     }
 
     /// Adds the note printed under the underline.

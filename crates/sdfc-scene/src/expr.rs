@@ -222,29 +222,47 @@ impl Expr {
         match &self.kind {
             ExprKind::Num(_) | ExprKind::Time => None,
             ExprKind::Neg(e) => e.constant_division_by_zero(),
-            ExprKind::Bin(op, a, b) => a.constant_division_by_zero().or_else(|| b.constant_division_by_zero()).or_else(|| {
-                (*op == BinOp::Div && !b.uses_time() && b.eval(0.0) == 0.0).then_some(b.span)
-            }),
-            ExprKind::Call(f, args) => args.iter().find_map(Expr::constant_division_by_zero).or_else(|| {
-                (*f == Func::Mod && !args[1].uses_time() && args[1].eval(0.0) == 0.0).then(|| args[1].span)
-            }),
+            ExprKind::Bin(op, a, b) => a
+                .constant_division_by_zero()
+                .or_else(|| b.constant_division_by_zero())
+                .or_else(|| {
+                    (*op == BinOp::Div && !b.uses_time() && b.eval(0.0) == 0.0).then_some(b.span)
+                }),
+            ExprKind::Call(f, args) => args
+                .iter()
+                .find_map(Expr::constant_division_by_zero)
+                .or_else(|| {
+                    (*f == Func::Mod && !args[1].uses_time() && args[1].eval(0.0) == 0.0)
+                        .then(|| args[1].span)
+                }),
         }
     }
 }
 
 /// Parses `text`, whose first character is at byte `base` of the scene file.
 pub fn parse(text: &str, base: usize) -> Result<Expr, Diagnostic> {
-    let mut p = ExprParser { text, pos: 0, base, depth: 0 };
+    let mut p = ExprParser {
+        text,
+        pos: 0,
+        base,
+        depth: 0,
+    };
     p.skip_ws();
     if p.pos >= text.len() {
-        return Err(p.error(0, text.len().max(1), "empty expression").with_help("write a number or an expression such as \"sin(time)\""));
+        return Err(p
+            .error(0, text.len().max(1), "empty expression")
+            .with_help("write a number or an expression such as \"sin(time)\""));
     }
     let e = p.sum()?;
     p.skip_ws();
     if p.pos < text.len() {
         let c = text[p.pos..].chars().next().expect("not at end");
         return Err(p
-            .error(p.pos, p.pos + c.len_utf8(), format!("unexpected `{c}` in expression"))
+            .error(
+                p.pos,
+                p.pos + c.len_utf8(),
+                format!("unexpected `{c}` in expression"),
+            )
             .with_label("expected an operator (+ - * /) or the end of the expression"));
     }
     Ok(e)
@@ -287,7 +305,10 @@ impl ExprParser<'_> {
             let rhs = self.product()?;
             let op = if c == '+' { BinOp::Add } else { BinOp::Sub };
             let span = lhs.span.join(rhs.span);
-            lhs = Expr { kind: ExprKind::Bin(op, Box::new(lhs), Box::new(rhs)), span };
+            lhs = Expr {
+                kind: ExprKind::Bin(op, Box::new(lhs), Box::new(rhs)),
+                span,
+            };
         }
         Ok(lhs)
     }
@@ -299,7 +320,10 @@ impl ExprParser<'_> {
             let rhs = self.unary()?;
             let op = if c == '*' { BinOp::Mul } else { BinOp::Div };
             let span = lhs.span.join(rhs.span);
-            lhs = Expr { kind: ExprKind::Bin(op, Box::new(lhs), Box::new(rhs)), span };
+            lhs = Expr {
+                kind: ExprKind::Bin(op, Box::new(lhs), Box::new(rhs)),
+                span,
+            };
         }
         Ok(lhs)
     }
@@ -312,7 +336,10 @@ impl ExprParser<'_> {
             let e = self.unary()?;
             self.depth -= 1;
             let span = self.span(start, start + 1).join(e.span);
-            return Ok(Expr { kind: ExprKind::Neg(Box::new(e)), span });
+            return Ok(Expr {
+                kind: ExprKind::Neg(Box::new(e)),
+                span,
+            });
         }
         if self.peek() == Some('+') {
             self.pos += 1;
@@ -324,7 +351,11 @@ impl ExprParser<'_> {
     fn nest(&mut self, at: usize) -> Result<(), Diagnostic> {
         self.depth += 1;
         if self.depth > MAX_EXPR_DEPTH {
-            return Err(self.error(at, at + 1, format!("expression nested deeper than {MAX_EXPR_DEPTH} levels")));
+            return Err(self.error(
+                at,
+                at + 1,
+                format!("expression nested deeper than {MAX_EXPR_DEPTH} levels"),
+            ));
         }
         Ok(())
     }
@@ -333,7 +364,9 @@ impl ExprParser<'_> {
         let start = self.pos;
         let Some(c) = self.peek() else {
             let end = self.text.len();
-            return Err(self.error(end.saturating_sub(1), end, "the expression ends too early").with_label("expected a number, a name or `(` after this"));
+            return Err(self
+                .error(end.saturating_sub(1), end, "the expression ends too early")
+                .with_label("expected a number, a name or `(` after this"));
         };
         let start = start.max(self.pos);
         if c == '(' {
@@ -342,19 +375,28 @@ impl ExprParser<'_> {
             let inner = self.sum()?;
             self.depth -= 1;
             if self.peek() != Some(')') {
-                return Err(self.error(start, start + 1, "unclosed `(` in expression").with_label("this `(` has no matching `)`"));
+                return Err(self
+                    .error(start, start + 1, "unclosed `(` in expression")
+                    .with_label("this `(` has no matching `)`"));
             }
             self.pos += 1;
-            return Ok(Expr { kind: inner.kind, span: self.span(start, self.pos) });
+            return Ok(Expr {
+                kind: inner.kind,
+                span: self.span(start, self.pos),
+            });
         }
         if c.is_ascii_digit() || c == '.' {
             let rest = &self.text[start..];
-            let mut len = rest.find(|c: char| !(c.is_ascii_digit() || c == '.')).unwrap_or(rest.len());
+            let mut len = rest
+                .find(|c: char| !(c.is_ascii_digit() || c == '.'))
+                .unwrap_or(rest.len());
             // An exponent such as 1e-3.
             if rest[len..].starts_with(['e', 'E']) {
                 let after = &rest[len + 1..];
                 let sign = usize::from(after.starts_with(['+', '-']));
-                let digits = after[sign..].find(|c: char| !c.is_ascii_digit()).unwrap_or(after.len() - sign);
+                let digits = after[sign..]
+                    .find(|c: char| !c.is_ascii_digit())
+                    .unwrap_or(after.len() - sign);
                 if digits > 0 {
                     len += 1 + sign + digits;
                 }
@@ -362,14 +404,25 @@ impl ExprParser<'_> {
             let lit = &rest[..len];
             self.pos = start + len;
             return match lit.parse::<f64>() {
-                Ok(v) if v.is_finite() && v <= f32::MAX as f64 => Ok(Expr { kind: ExprKind::Num(v), span: self.span(start, self.pos) }),
-                Ok(_) => Err(self.error(start, self.pos, format!("`{lit}` is too large for a 32-bit float"))),
-                Err(_) => Err(self.error(start, self.pos, format!("`{lit}` is not a valid number"))),
+                Ok(v) if v.is_finite() && v <= f32::MAX as f64 => Ok(Expr {
+                    kind: ExprKind::Num(v),
+                    span: self.span(start, self.pos),
+                }),
+                Ok(_) => Err(self.error(
+                    start,
+                    self.pos,
+                    format!("`{lit}` is too large for a 32-bit float"),
+                )),
+                Err(_) => {
+                    Err(self.error(start, self.pos, format!("`{lit}` is not a valid number")))
+                }
             };
         }
         if c.is_alphabetic() || c == '_' {
             let rest = &self.text[start..];
-            let len = rest.find(|c: char| !(c.is_alphanumeric() || c == '_')).unwrap_or(rest.len());
+            let len = rest
+                .find(|c: char| !(c.is_alphanumeric() || c == '_'))
+                .unwrap_or(rest.len());
             let name = &rest[..len];
             self.pos = start + len;
             let name_span = (start, self.pos);
@@ -378,7 +431,13 @@ impl ExprParser<'_> {
                 self.pos += 1;
                 let Some(func) = Func::from_name(name) else {
                     let names: Vec<&str> = Func::ALL.iter().map(|f| f.name()).collect();
-                    let mut d = self.error(name_span.0, name_span.1, format!("unknown function `{name}`")).with_label("not a built-in function");
+                    let mut d = self
+                        .error(
+                            name_span.0,
+                            name_span.1,
+                            format!("unknown function `{name}`"),
+                        )
+                        .with_label("not a built-in function");
                     d = match did_you_mean(name, &names) {
                         Some(s) => d.with_help(format!("did you mean `{s}`?")),
                         None => d.with_help(format!("the functions are {}", names.join(", "))),
@@ -395,8 +454,15 @@ impl ExprParser<'_> {
                             Some(')') => break,
                             _ => {
                                 let at = self.pos.min(self.text.len().saturating_sub(1));
-                                return Err(self.error(open, open + 1, format!("unclosed `(` in the call to `{name}`"))
-                                    .with_label(format!("expected `,` or `)` (at offset {at} of the expression)")));
+                                return Err(self
+                                    .error(
+                                        open,
+                                        open + 1,
+                                        format!("unclosed `(` in the call to `{name}`"),
+                                    )
+                                    .with_label(format!(
+                                        "expected `,` or `)` (at offset {at} of the expression)"
+                                    )));
                             }
                         }
                     }
@@ -409,11 +475,18 @@ impl ExprParser<'_> {
                     return Err(Diagnostic::new(
                         ErrorKind::Expression,
                         span,
-                        format!("`{name}` takes {n} argument{}, found {}", if n == 1 { "" } else { "s" }, args.len()),
+                        format!(
+                            "`{name}` takes {n} argument{}, found {}",
+                            if n == 1 { "" } else { "s" },
+                            args.len()
+                        ),
                     )
                     .with_label(format!("expected {n}")));
                 }
-                return Ok(Expr { kind: ExprKind::Call(func, args), span });
+                return Ok(Expr {
+                    kind: ExprKind::Call(func, args),
+                    span,
+                });
             }
             let span = self.span(name_span.0, name_span.1);
             let kind = match name {
@@ -421,9 +494,15 @@ impl ExprParser<'_> {
                 "pi" | "PI" => ExprKind::Num(std::f64::consts::PI),
                 "tau" | "TAU" => ExprKind::Num(std::f64::consts::TAU),
                 _ => {
-                    let mut d = Diagnostic::new(ErrorKind::Expression, span, format!("unknown variable `{name}`")).with_label("expressions know `time`, `pi` and `tau`");
+                    let mut d = Diagnostic::new(
+                        ErrorKind::Expression,
+                        span,
+                        format!("unknown variable `{name}`"),
+                    )
+                    .with_label("expressions know `time`, `pi` and `tau`");
                     if Func::from_name(name).is_some() {
-                        d = d.with_help(format!("`{name}` is a function: call it as `{name}(...)`"));
+                        d = d
+                            .with_help(format!("`{name}` is a function: call it as `{name}(...)`"));
                     } else if let Some(s) = did_you_mean(name, &["time", "pi", "tau"]) {
                         d = d.with_help(format!("did you mean `{s}`?"));
                     }
@@ -433,7 +512,11 @@ impl ExprParser<'_> {
             return Ok(Expr { kind, span });
         }
         Err(self
-            .error(start, start + c.len_utf8(), format!("unexpected `{c}` in expression"))
+            .error(
+                start,
+                start + c.len_utf8(),
+                format!("unexpected `{c}` in expression"),
+            )
             .with_label("expected a number, `time`, `pi`, a function call or `(`"))
     }
 }
@@ -479,6 +562,11 @@ mod tests {
     fn finds_constant_division_by_zero() {
         let e = parse("1 / (2 - 2)", 0).unwrap();
         assert_eq!(e.constant_division_by_zero(), Some(Span::new(4, 11)));
-        assert_eq!(parse("1 / sin(time)", 0).unwrap().constant_division_by_zero(), None);
+        assert_eq!(
+            parse("1 / sin(time)", 0)
+                .unwrap()
+                .constant_division_by_zero(),
+            None
+        );
     }
 }

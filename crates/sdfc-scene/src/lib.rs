@@ -47,20 +47,31 @@ impl Loaded {
     /// The scene's display name: its `name`, else the file stem.
     pub fn name(&self) -> String {
         self.scene.name.clone().unwrap_or_else(|| {
-            std::path::Path::new(&self.path).file_stem().map_or("scene".into(), |s| s.to_string_lossy().into_owned())
+            std::path::Path::new(&self.path)
+                .file_stem()
+                .map_or("scene".into(), |s| s.to_string_lossy().into_owned())
         })
     }
 }
 
 /// Reads, parses and checks the scene file at `path`.
 pub fn load(path: &str) -> Result<Loaded, LoadError> {
-    let io = |source| LoadError::Io { path: path.to_string(), source };
+    let io = |source| LoadError::Io {
+        path: path.to_string(),
+        source,
+    };
     let meta = std::fs::metadata(path).map_err(io)?;
     if meta.is_dir() {
-        return Err(io(std::io::Error::other("it is a directory, not a scene file")));
+        return Err(io(std::io::Error::other(
+            "it is a directory, not a scene file",
+        )));
     }
     if meta.len() > MAX_FILE_BYTES {
-        return Err(LoadError::TooLarge { path: path.to_string(), size: meta.len(), limit: MAX_FILE_BYTES });
+        return Err(LoadError::TooLarge {
+            path: path.to_string(),
+            size: meta.len(),
+            limit: MAX_FILE_BYTES,
+        });
     }
     let bytes = std::fs::read(path).map_err(io)?;
     from_bytes(path, &bytes)
@@ -75,14 +86,30 @@ pub fn from_bytes(path: &str, bytes: &[u8]) -> Result<Loaded, LoadError> {
             let at = e.valid_up_to();
             // Point at the replacement character, which sits where the bad bytes were.
             let start = String::from_utf8_lossy(&bytes[..at]).len();
-            let d = Diagnostic::new(ErrorKind::Syntax, Span::new(start, start + '\u{FFFD}'.len_utf8()), format!("the file is not valid UTF-8 (bad byte at offset {at})"))
-                .with_label("invalid UTF-8")
-                .with_help("scene files are UTF-8 text; is this a binary file?");
-            return Err(LoadError::Scene { path: path.to_string(), source_text: text, diagnostics: vec![d] });
+            let d = Diagnostic::new(
+                ErrorKind::Syntax,
+                Span::new(start, start + '\u{FFFD}'.len_utf8()),
+                format!("the file is not valid UTF-8 (bad byte at offset {at})"),
+            )
+            .with_label("invalid UTF-8")
+            .with_help("scene files are UTF-8 text; is this a binary file?");
+            return Err(LoadError::Scene {
+                path: path.to_string(),
+                source_text: text,
+                diagnostics: vec![d],
+            });
         }
     };
     match parse_str(&source) {
-        Ok(scene) => Ok(Loaded { path: path.to_string(), source, scene }),
-        Err(diagnostics) => Err(LoadError::Scene { path: path.to_string(), source_text: source, diagnostics }),
+        Ok(scene) => Ok(Loaded {
+            path: path.to_string(),
+            source,
+            scene,
+        }),
+        Err(diagnostics) => Err(LoadError::Scene {
+            path: path.to_string(),
+            source_text: source,
+            diagnostics,
+        }),
     }
 }

@@ -8,7 +8,8 @@ pub fn did_you_mean<'a>(word: &str, candidates: &[&'a str]) -> Option<&'a str> {
         .map(|c| (levenshtein(&lower, &c.to_lowercase()), *c))
         .filter(|&(d, c)| {
             let c = c.to_lowercase();
-            let prefix = lower.len() >= 3 && (c.starts_with(&lower) || lower.starts_with(&c) || subsequence(&lower, &c));
+            let prefix = lower.len() >= 3
+                && (c.starts_with(&lower) || lower.starts_with(&c) || subsequence(&lower, &c));
             prefix || d <= (c.len().max(lower.len()) / 3).max(1)
         })
         .min_by_key(|&(d, c)| (d, c))

@@ -2,16 +2,23 @@
 
 use codespan_reporting::diagnostic::{Diagnostic as Report, Label};
 use codespan_reporting::files::SimpleFile;
-use codespan_reporting::term::{self, termcolor::{ColorChoice, StandardStream}};
+use codespan_reporting::term::{
+    self,
+    termcolor::{ColorChoice, StandardStream},
+};
 use sdfc_scene::{Diagnostic, LoadError, Span};
 
 /// Everything that can make a command fail.
 #[derive(Debug)]
 pub enum Failure {
     /// A scene that could not be loaded.
-    Load(LoadError),
+    Load(Box<LoadError>),
     /// A scene problem found after loading (lowering), with its source.
-    Scene { path: String, source: String, diagnostic: Diagnostic },
+    Scene {
+        path: String,
+        source: String,
+        diagnostic: Box<Diagnostic>,
+    },
     /// A problem that is not about a scene's text (bad output path, stdin line, compiler bug).
     Plain(String),
 }
@@ -20,13 +27,23 @@ impl Failure {
     /// Prints the failure to standard error.
     pub fn report(&self) {
         match self {
-            Failure::Load(LoadError::Scene { path, source_text, diagnostics }) => {
-                for d in diagnostics {
-                    emit(path, source_text, d);
+            Failure::Load(e) => match e.as_ref() {
+                LoadError::Scene {
+                    path,
+                    source_text,
+                    diagnostics,
+                } => {
+                    for d in diagnostics {
+                        emit(path, source_text, d);
+                    }
                 }
-            }
-            Failure::Load(e) => eprintln!("error: {e}"),
-            Failure::Scene { path, source, diagnostic } => emit(path, source, diagnostic),
+                other => eprintln!("error: {other}"),
+            },
+            Failure::Scene {
+                path,
+                source,
+                diagnostic,
+            } => emit(path, source, diagnostic),
             Failure::Plain(msg) => eprintln!("error: {msg}"),
         }
     }
@@ -53,7 +70,11 @@ fn emit(path: &str, source: &str, d: &Diagnostic) {
         report = report.with_notes(vec![format!("help: {h}")]);
     }
     let file = SimpleFile::new(path, source);
-    let writer = StandardStream::stderr(if std::env::var_os("NO_COLOR").is_some() { ColorChoice::Never } else { ColorChoice::Auto });
+    let writer = StandardStream::stderr(if std::env::var_os("NO_COLOR").is_some() {
+        ColorChoice::Never
+    } else {
+        ColorChoice::Auto
+    });
     let config = term::Config::default();
     if term::emit(&mut writer.lock(), &config, &file, &report).is_err() {
         eprintln!("error: {path}:{line}:{col}: {}", d.message);

@@ -15,7 +15,9 @@ const STACK_BYTES: usize = 256 << 20;
 
 fn main() -> ExitCode {
     let args = cli::Cli::parse();
-    let worker = std::thread::Builder::new().stack_size(STACK_BYTES).spawn(move || run::run(args));
+    let worker = std::thread::Builder::new()
+        .stack_size(STACK_BYTES)
+        .spawn(move || run::run(args));
     match worker.map(|h| h.join()) {
         Ok(Ok(Ok(()))) => ExitCode::SUCCESS,
         Ok(Ok(Err(failure))) => {
@@ -23,7 +25,9 @@ fn main() -> ExitCode {
             ExitCode::from(1)
         }
         _ => {
-            eprintln!("error: internal compiler error (the worker thread stopped); please report this with the scene file");
+            eprintln!(
+                "error: internal compiler error (the worker thread stopped); please report this with the scene file"
+            );
             ExitCode::from(1)
         }
     }

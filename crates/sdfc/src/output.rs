@@ -9,11 +9,19 @@ use crate::diagnostics::Failure;
 pub fn write(path: Option<&str>, text: &str) -> Result<(), Failure> {
     let Some(path) = path else {
         let mut out = std::io::stdout().lock();
-        return out.write_all(text.as_bytes()).and_then(|_| out.flush()).map_err(|e| Failure::Plain(format!("cannot write to standard output: {e}")));
+        return out
+            .write_all(text.as_bytes())
+            .and_then(|_| out.flush())
+            .map_err(|e| Failure::Plain(format!("cannot write to standard output: {e}")));
     };
     let target = std::path::Path::new(path);
-    let dir = target.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(std::path::Path::new("."));
-    let name = target.file_name().ok_or_else(|| Failure::Plain(format!("cannot write `{path}`: not a file path")))?;
+    let dir = target
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(std::path::Path::new("."));
+    let name = target
+        .file_name()
+        .ok_or_else(|| Failure::Plain(format!("cannot write `{path}`: not a file path")))?;
     let tmp = dir.join(format!(".{}.sdfc-tmp", name.to_string_lossy()));
     let result = std::fs::write(&tmp, text).and_then(|_| std::fs::rename(&tmp, target));
     if let Err(e) = result {

@@ -11,8 +11,12 @@ use crate::output;
 
 /// Loads and lowers a scene file.
 pub fn compile_file(path: &str) -> Result<sdfc_ir::Program, Failure> {
-    let loaded = sdfc_scene::load(path).map_err(Failure::Load)?;
-    sdfc_ir::compile(&loaded).map_err(|diagnostic| Failure::Scene { path: loaded.path.clone(), source: loaded.source.clone(), diagnostic })
+    let loaded = sdfc_scene::load(path).map_err(|e| Failure::Load(Box::new(e)))?;
+    sdfc_ir::compile(&loaded).map_err(|diagnostic| Failure::Scene {
+        path: loaded.path.clone(),
+        source: loaded.source.clone(),
+        diagnostic: Box::new(diagnostic),
+    })
 }
 
 /// Runs one command line.
@@ -28,48 +32,86 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
                 }
             }
             match first {
-                Some(()) => Err(Failure::Plain(format!("{} of {} scene file(s) have errors", count_failures(&files), files.len()))),
+                Some(()) => Err(Failure::Plain(format!(
+                    "{} of {} scene file(s) have errors",
+                    count_failures(&files),
+                    files.len()
+                ))),
                 None => Ok(()),
             }
         }
-        Command::Compile { file, target, stage, output } => {
+        Command::Compile {
+            file,
+            target,
+            stage,
+            output,
+        } => {
             let target: sdfc_codegen::Target = target.into();
             let stage: sdfc_codegen::Stage = stage.into();
             if target == sdfc_codegen::Target::Shadertoy && stage == sdfc_codegen::Stage::Vertex {
-                return Err(Failure::Plain("Shadertoy has no vertex stage: compile the fragment shader and paste it alone".into()));
+                return Err(Failure::Plain(
+                    "Shadertoy has no vertex stage: compile the fragment shader and paste it alone"
+                        .into(),
+                ));
             }
             let program = compile_file(&file)?;
-            let text = sdfc_codegen::generate(&program, target, stage).map_err(|e| Failure::Plain(e.to_string()))?;
+            let text = sdfc_codegen::generate(&program, target, stage)
+                .map_err(|e| Failure::Plain(e.to_string()))?;
             output::write(output.as_deref(), &text)
         }
-        Command::Eval { file, time, albedo, point } => {
+        Command::Eval {
+            file,
+            time,
+            albedo,
+            point,
+        } => {
             if !time.is_finite() {
-                return Err(Failure::Plain(format!("--time must be a finite number, found {time}")));
+                return Err(Failure::Plain(format!(
+                    "--time must be a finite number, found {time}"
+                )));
             }
             let program = compile_file(&file)?;
             let frame = Frame::new(&program, time);
             let line = |p: Vec3| {
                 let s = frame.sample(p);
                 let d = frame.distance(p);
-                if albedo { format!("{} {} {} {}", d, s.surface.albedo.x, s.surface.albedo.y, s.surface.albedo.z) } else { format!("{d}") }
+                if albedo {
+                    format!(
+                        "{} {} {} {}",
+                        d, s.surface.albedo.x, s.surface.albedo.y, s.surface.albedo.z
+                    )
+                } else {
+                    format!("{d}")
+                }
             };
             if point.len() == 3 {
-                return output::write(None, &format!("{}\n", line(Vec3::new(point[0], point[1], point[2]))));
+                return output::write(
+                    None,
+                    &format!("{}\n", line(Vec3::new(point[0], point[1], point[2]))),
+                );
             }
             let stdin = std::io::stdin();
             let mut out = String::new();
             for (i, l) in stdin.lock().lines().enumerate() {
-                let l = l.map_err(|e| Failure::Plain(format!("cannot read standard input: {e}")))?;
+                let l =
+                    l.map_err(|e| Failure::Plain(format!("cannot read standard input: {e}")))?;
                 if l.trim().is_empty() {
                     continue;
                 }
-                let nums: Result<Vec<f32>, _> = l.split_whitespace().map(str::parse::<f32>).collect();
+                let nums: Result<Vec<f32>, _> =
+                    l.split_whitespace().map(str::parse::<f32>).collect();
                 match nums {
                     Ok(v) if v.len() == 3 && v.iter().all(|x| x.is_finite()) => {
                         out.push_str(&line(Vec3::new(v[0], v[1], v[2])));
                         out.push('\n');
                     }
-                    _ => return Err(Failure::Plain(format!("<stdin>:{}:1: expected three finite numbers `x y z`, found {:?}", i + 1, l))),
+                    _ => {
+                        return Err(Failure::Plain(format!(
+                            "<stdin>:{}:1: expected three finite numbers `x y z`, found {:?}",
+                            i + 1,
+                            l
+                        )));
+                    }
                 }
             }
             output::write(None, &out)

@@ -8,8 +8,12 @@ use crate::node::{Graph, N, Node};
 /// The flattening rule.
 pub fn rule(_pool: &mut ExprPool, graph: &Graph, node: Node) -> Rewrite {
     match node {
-        Node::Union(c) => Rewrite::Keep(Node::Union(flat(graph, c, |n| matches!(n, Node::Union(_))))),
-        Node::Intersection(c) => Rewrite::Keep(Node::Intersection(flat(graph, c, |n| matches!(n, Node::Intersection(_))))),
+        Node::Union(c) => {
+            Rewrite::Keep(Node::Union(flat(graph, c, |n| matches!(n, Node::Union(_)))))
+        }
+        Node::Intersection(c) => Rewrite::Keep(Node::Intersection(flat(graph, c, |n| {
+            matches!(n, Node::Intersection(_))
+        }))),
         other => Rewrite::Keep(other),
     }
 }

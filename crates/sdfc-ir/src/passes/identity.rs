@@ -11,22 +11,37 @@ const IDENTITY: [f32; 9] = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
 pub fn rule(pool: &mut ExprPool, _graph: &Graph, node: Node) -> Rewrite {
     let zero = |e| pool.is(e, 0.0);
     match node {
-        Node::Transform { m, t, child } if m.iter().zip(IDENTITY).all(|(&e, v)| pool.is(e, v)) && t.iter().all(|&e| zero(e)) => {
+        Node::Transform { m, t, child }
+            if m.iter().zip(IDENTITY).all(|(&e, v)| pool.is(e, v))
+                && t.iter().all(|&e| zero(e)) =>
+        {
             Rewrite::Replace(child)
         }
         Node::Scale { s, child } if pool.is(s, 1.0) => Rewrite::Replace(child),
         Node::Stretch { s, child } if s.iter().all(|&e| pool.is(e, 1.0)) => Rewrite::Replace(child),
-        Node::Stretch { s, child } if s[0] == s[1] && s[1] == s[2] => Rewrite::Keep(Node::Scale { s: s[0], child }),
+        Node::Stretch { s, child } if s[0] == s[1] && s[1] == s[2] => {
+            Rewrite::Keep(Node::Scale { s: s[0], child })
+        }
         Node::Round { r, child } if zero(r) => Rewrite::Replace(child),
-        Node::Twist { rate, curve, child, .. } if zero(rate) && zero(curve) => Rewrite::Replace(child),
-        Node::Taper { base, rate, child, .. } if pool.is(base, 1.0) && zero(rate) => Rewrite::Replace(child),
+        Node::Twist {
+            rate, curve, child, ..
+        } if zero(rate) && zero(curve) => Rewrite::Replace(child),
+        Node::Taper {
+            base, rate, child, ..
+        } if pool.is(base, 1.0) && zero(rate) => Rewrite::Replace(child),
         Node::Bend { rate, child } if zero(rate) => Rewrite::Replace(child),
-        Node::Lipschitz { divisor, child } if f32::from_bits(divisor) == 1.0 => Rewrite::Replace(child),
+        Node::Lipschitz { divisor, child } if f32::from_bits(divisor) == 1.0 => {
+            Rewrite::Replace(child)
+        }
         Node::SmoothUnion { k, children } if zero(k) => single(Node::Union(children)),
         Node::SmoothIntersection { k, children } if zero(k) => single(Node::Intersection(children)),
         Node::SmoothDifference { k, children } if zero(k) => single(Node::Difference(children)),
-        Node::Union(c) | Node::Intersection(c) | Node::Difference(c) if c.len() == 1 => Rewrite::Replace(c[0]),
-        Node::SmoothUnion { children, .. } | Node::SmoothIntersection { children, .. } | Node::SmoothDifference { children, .. }
+        Node::Union(c) | Node::Intersection(c) | Node::Difference(c) if c.len() == 1 => {
+            Rewrite::Replace(c[0])
+        }
+        Node::SmoothUnion { children, .. }
+        | Node::SmoothIntersection { children, .. }
+        | Node::SmoothDifference { children, .. }
             if children.len() == 1 =>
         {
             Rewrite::Replace(children[0])
@@ -38,7 +53,9 @@ pub fn rule(pool: &mut ExprPool, _graph: &Graph, node: Node) -> Rewrite {
 
 fn single(node: Node) -> Rewrite {
     match &node {
-        Node::Union(c) | Node::Intersection(c) | Node::Difference(c) if c.len() == 1 => Rewrite::Replace(c[0]),
+        Node::Union(c) | Node::Intersection(c) | Node::Difference(c) if c.len() == 1 => {
+            Rewrite::Replace(c[0])
+        }
         _ => Rewrite::Keep(node),
     }
 }
@@ -61,13 +78,63 @@ mod tests {
         let (zero, one, two) = (p.c(0.0), p.c(1.0), p.c(2.0));
         let child = N(7);
         let m = [one, zero, zero, zero, one, zero, zero, zero, one];
-        assert_eq!(run(&mut p, Node::Transform { m, t: [zero; 3], child }), Some(child));
-        assert_eq!(run(&mut p, Node::Transform { m, t: [zero, two, zero], child }), None);
+        assert_eq!(
+            run(
+                &mut p,
+                Node::Transform {
+                    m,
+                    t: [zero; 3],
+                    child
+                }
+            ),
+            Some(child)
+        );
+        assert_eq!(
+            run(
+                &mut p,
+                Node::Transform {
+                    m,
+                    t: [zero, two, zero],
+                    child
+                }
+            ),
+            None
+        );
         assert_eq!(run(&mut p, Node::Scale { s: one, child }), Some(child));
         assert_eq!(run(&mut p, Node::Round { r: zero, child }), Some(child));
         assert_eq!(run(&mut p, Node::Union(vec![child])), Some(child));
-        assert_eq!(run(&mut p, Node::SmoothUnion { k: zero, children: vec![child] }), Some(child));
-        assert_eq!(run(&mut p, Node::Twist { axis: 1, rate: zero, curve: zero, child }), Some(child));
-        assert!(matches!(rule(&mut p, &Graph::default(), Node::SmoothUnion { k: zero, children: vec![child, N(8)] }), Rewrite::Keep(Node::Union(_))));
+        assert_eq!(
+            run(
+                &mut p,
+                Node::SmoothUnion {
+                    k: zero,
+                    children: vec![child]
+                }
+            ),
+            Some(child)
+        );
+        assert_eq!(
+            run(
+                &mut p,
+                Node::Twist {
+                    axis: 1,
+                    rate: zero,
+                    curve: zero,
+                    child
+                }
+            ),
+            Some(child)
+        );
+        assert!(matches!(
+            rule(
+                &mut p,
+                &Graph::default(),
+                Node::SmoothUnion {
+                    k: zero,
+                    children: vec![child, N(8)]
+                }
+            ),
+            Rewrite::Keep(Node::Union(_))
+        ));
     }
 }

@@ -8,18 +8,36 @@ use crate::node::{Graph, Node};
 /// The transform-merging rule.
 pub fn rule(pool: &mut ExprPool, graph: &Graph, node: Node) -> Rewrite {
     match node {
-        Node::Transform { m: m1, t: t1, child } => match graph.node(child).clone() {
+        Node::Transform {
+            m: m1,
+            t: t1,
+            child,
+        } => match graph.node(child).clone() {
             // The inner child sees m2 (m1 p + t1) + t2.
-            Node::Transform { m: m2, t: t2, child: inner } => {
+            Node::Transform {
+                m: m2,
+                t: t2,
+                child: inner,
+            } => {
                 let m = mat_mul(pool, &m2, &m1);
                 let mt = mat_vec(pool, &m2, &t1);
                 let t = [0, 1, 2].map(|i| pool.add(mt[i], t2[i]));
                 Rewrite::Keep(Node::Transform { m, t, child: inner })
             }
-            _ => Rewrite::Keep(Node::Transform { m: m1, t: t1, child }),
+            _ => Rewrite::Keep(Node::Transform {
+                m: m1,
+                t: t1,
+                child,
+            }),
         },
         Node::Scale { s: s1, child } => match graph.node(child).clone() {
-            Node::Scale { s: s2, child: inner } => Rewrite::Keep(Node::Scale { s: pool.mul(s1, s2), child: inner }),
+            Node::Scale {
+                s: s2,
+                child: inner,
+            } => Rewrite::Keep(Node::Scale {
+                s: pool.mul(s1, s2),
+                child: inner,
+            }),
             _ => Rewrite::Keep(Node::Scale { s: s1, child }),
         },
         other => Rewrite::Keep(other),
@@ -66,11 +84,26 @@ mod tests {
         let id = [one, zero, zero, zero, one, zero, zero, zero, one];
         let (a, b) = (p.c(-1.0), p.c(-2.0));
         let leaf = g.intern(Node::Sphere { r: one });
-        let inner = g.intern(Node::Transform { m: id, t: [a, zero, zero], child: leaf });
-        match rule(&mut p, &g, Node::Transform { m: id, t: [zero, b, zero], child: inner }) {
+        let inner = g.intern(Node::Transform {
+            m: id,
+            t: [a, zero, zero],
+            child: leaf,
+        });
+        match rule(
+            &mut p,
+            &g,
+            Node::Transform {
+                m: id,
+                t: [zero, b, zero],
+                child: inner,
+            },
+        ) {
             Rewrite::Keep(Node::Transform { t, child, .. }) => {
                 assert_eq!(child, leaf);
-                assert_eq!(t.map(|e| p.constant(e)), [Some(-1.0), Some(-2.0), Some(0.0)]);
+                assert_eq!(
+                    t.map(|e| p.constant(e)),
+                    [Some(-1.0), Some(-2.0), Some(0.0)]
+                );
             }
             _ => panic!("expected one merged transform"),
         }

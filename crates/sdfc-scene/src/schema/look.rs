@@ -31,7 +31,14 @@ pub struct Material {
 
 impl Default for Material {
     fn default() -> Self {
-        Material { color: white(), ambient: ambient(), diffuse: one(), specular: zero(), shininess: shininess(), texture: None }
+        Material {
+            color: white(),
+            ambient: ambient(),
+            diffuse: one(),
+            specular: zero(),
+            shininess: shininess(),
+            texture: None,
+        }
     }
 }
 
@@ -196,7 +203,11 @@ pub struct Render {
 
 impl Default for Render {
     fn default() -> Self {
-        Render { max_steps: steps(), epsilon: epsilon(), max_distance: max_distance() }
+        Render {
+            max_steps: steps(),
+            epsilon: epsilon(),
+            max_distance: max_distance(),
+        }
     }
 }
 

@@ -1,5 +1,8 @@
 //! The scene schema: what a `.ron` scene file may contain, as serde types.
 
+// Scene values are read once per compile; boxing large variants would only add noise.
+#![allow(clippy::large_enum_variant)]
+
 mod look;
 mod node;
 mod scalar;
@@ -82,15 +85,28 @@ impl<'de, T: Deserialize<'de>> Deserialize<'de> for Named<T> {
                 while let Some(key) = map.next_key::<Spanned<String>>()? {
                     if out.iter().any(|(k, _)| k.value == key.value) {
                         return Err(de::Error::custom(encode(
-                            &Diagnostic::new(ErrorKind::Reference, key.span, format!("`{}` is defined twice", key.value))
-                                .with_label("second definition")
-                                .with_help("rename one of them"),
+                            &Diagnostic::new(
+                                ErrorKind::Reference,
+                                key.span,
+                                format!("`{}` is defined twice", key.value),
+                            )
+                            .with_label("second definition")
+                            .with_help("rename one of them"),
                         )));
                     }
-                    if key.value.is_empty() || !key.value.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-') {
+                    if key.value.is_empty()
+                        || !key
+                            .value
+                            .chars()
+                            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
+                    {
                         return Err(de::Error::custom(encode(
-                            &Diagnostic::new(ErrorKind::Reference, key.span, format!("`{}` is not a usable name", key.value))
-                                .with_label("names use letters, digits, `_` and `-`"),
+                            &Diagnostic::new(
+                                ErrorKind::Reference,
+                                key.span,
+                                format!("`{}` is not a usable name", key.value),
+                            )
+                            .with_label("names use letters, digits, `_` and `-`"),
                         )));
                     }
                     let value = map.next_value::<T>()?;

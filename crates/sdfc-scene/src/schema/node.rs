@@ -302,9 +302,9 @@ impl Node {
             | Node::Bend { child, .. }
             | Node::Material { child, .. } => vec![child],
             Node::Union(c) | Node::Intersection(c) | Node::Difference(c) => c.iter().collect(),
-            Node::SmoothUnion { children, .. } | Node::SmoothIntersection { children, .. } | Node::SmoothDifference { children, .. } => {
-                children.iter().collect()
-            }
+            Node::SmoothUnion { children, .. }
+            | Node::SmoothIntersection { children, .. }
+            | Node::SmoothDifference { children, .. } => children.iter().collect(),
             _ => vec![],
         }
     }

@@ -19,7 +19,13 @@ pub struct Scalar {
 impl Scalar {
     /// A constant that was not written in the file (a default).
     pub fn constant(v: f64) -> Self {
-        Scalar { expr: Expr { kind: ExprKind::Num(v), span: Span::default() }, span: Span::default() }
+        Scalar {
+            expr: Expr {
+                kind: ExprKind::Num(v),
+                span: Span::default(),
+            },
+            span: Span::default(),
+        }
     }
 
     /// The value if it does not depend on `time`.
@@ -72,9 +78,15 @@ impl<'de> Visitor<'de> for RawVisitor {
         }
         let n = seq.size_hint().unwrap_or(0);
         if n != 3 {
-            return Err(de::Error::invalid_length(n, &"a vector of 3 components `(x, y, z)`"));
+            return Err(de::Error::invalid_length(
+                n,
+                &"a vector of 3 components `(x, y, z)`",
+            ));
         }
-        let mut take = || seq.next_element::<Scalar>()?.ok_or_else(|| de::Error::invalid_length(n, &"3 components"));
+        let mut take = || {
+            seq.next_element::<Scalar>()?
+                .ok_or_else(|| de::Error::invalid_length(n, &"3 components"))
+        };
         let (x, y, z) = (take()?, take()?, take()?);
         Ok(Raw::Three(Box::new([x, y, z])))
     }
@@ -94,7 +106,8 @@ struct RawVec(Raw);
 
 impl<'de> Deserialize<'de> for RawScalar {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        d.deserialize_any(RawVisitor { vectors: false }).map(RawScalar)
+        d.deserialize_any(RawVisitor { vectors: false })
+            .map(RawScalar)
     }
 }
 
@@ -113,17 +126,32 @@ fn scalar<E: de::Error>(raw: Raw, span: Span) -> Result<Scalar, E> {
     let expr = match raw {
         Raw::Number(v) => {
             if v.abs() > f32::MAX as f64 {
-                return Err(E::custom(value_error(span, format!("{v} is out of the 32-bit float range (±3.4e38)"), "too large")));
+                return Err(E::custom(value_error(
+                    span,
+                    format!("{v} is out of the 32-bit float range (±3.4e38)"),
+                    "too large",
+                )));
             }
             if v != 0.0 && v.abs() < f32::MIN_POSITIVE as f64 {
-                return Err(E::custom(value_error(span, format!("{v} is too small for a normal 32-bit float"), "a denormal; use 0 or a larger value")));
+                return Err(E::custom(value_error(
+                    span,
+                    format!("{v} is too small for a normal 32-bit float"),
+                    "a denormal; use 0 or a larger value",
+                )));
             }
-            Expr { kind: ExprKind::Num(v), span }
+            Expr {
+                kind: ExprKind::Num(v),
+                span,
+            }
         }
         Raw::Text(text) => {
             // Columns inside the string are exact only without escapes.
             if text.contains(['\\', '"']) {
-                return Err(E::custom(encode(&Diagnostic::new(ErrorKind::Expression, span, "escape sequences are not allowed in expressions"))));
+                return Err(E::custom(encode(&Diagnostic::new(
+                    ErrorKind::Expression,
+                    span,
+                    "escape sequences are not allowed in expressions",
+                ))));
             }
             expr::parse(&text, span.start + 1).map_err(|d| E::custom(encode(&d)))?
         }
@@ -151,12 +179,23 @@ pub struct Vector {
 impl Vector {
     /// A constant vector that was not written in the file (a default).
     pub fn constant(x: f64, y: f64, z: f64) -> Self {
-        Vector { components: [Scalar::constant(x), Scalar::constant(y), Scalar::constant(z)], span: Span::default() }
+        Vector {
+            components: [
+                Scalar::constant(x),
+                Scalar::constant(y),
+                Scalar::constant(z),
+            ],
+            span: Span::default(),
+        }
     }
 
     /// The value if no component depends on `time`.
     pub fn as_constant(&self) -> Option<[f32; 3]> {
-        Some([self.components[0].as_constant()?, self.components[1].as_constant()?, self.components[2].as_constant()?])
+        Some([
+            self.components[0].as_constant()?,
+            self.components[1].as_constant()?,
+            self.components[2].as_constant()?,
+        ])
     }
 }
 

@@ -55,9 +55,12 @@ impl<'a> Lexer<'a> {
                 let bytes = rest.as_bytes();
                 loop {
                     if i + 1 >= bytes.len() {
-                        return Err(syntax(Span::new(self.pos, self.pos + 2), "unterminated block comment")
-                            .with_label("this comment is never closed")
-                            .with_help("close it with `*/`"));
+                        return Err(syntax(
+                            Span::new(self.pos, self.pos + 2),
+                            "unterminated block comment",
+                        )
+                        .with_label("this comment is never closed")
+                        .with_help("close it with `*/`"));
                     }
                     if bytes[i] == b'/' && bytes[i + 1] == b'*' {
                         depth += 1;
@@ -84,9 +87,17 @@ impl<'a> Lexer<'a> {
         self.skip_trivia()?;
         let start = self.pos;
         let Some(c) = self.peek_char() else {
-            return Ok(Token { tok: Tok::Eof, span: Span::new(start, start) });
+            return Ok(Token {
+                tok: Tok::Eof,
+                span: Span::new(start, start),
+            });
         };
-        let single = |tok| Ok(Token { tok, span: Span::new(start, start + 1) });
+        let single = |tok| {
+            Ok(Token {
+                tok,
+                span: Span::new(start, start + 1),
+            })
+        };
         match c {
             '(' | '[' | '{' => {
                 self.pos += 1;
@@ -112,12 +123,21 @@ impl<'a> Lexer<'a> {
                     .find(|&(_, c)| !(c.is_alphanumeric() || c == '_'))
                     .map_or(self.src.len() - start, |(i, _)| i);
                 self.pos += len;
-                Ok(Token { tok: Tok::Ident(self.src[start..self.pos].to_string()), span: Span::new(start, self.pos) })
+                Ok(Token {
+                    tok: Tok::Ident(self.src[start..self.pos].to_string()),
+                    span: Span::new(start, self.pos),
+                })
             }
-            '\'' => Err(syntax(Span::new(start, start + 1), "character literals are not used in scene files")
-                .with_help("write text in double quotes: \"like this\"")),
-            other => Err(syntax(Span::new(start, start + other.len_utf8()), format!("unexpected character `{}`", other.escape_debug()))
-                .with_label("not part of RON syntax")),
+            '\'' => Err(syntax(
+                Span::new(start, start + 1),
+                "character literals are not used in scene files",
+            )
+            .with_help("write text in double quotes: \"like this\"")),
+            other => Err(syntax(
+                Span::new(start, start + other.len_utf8()),
+                format!("unexpected character `{}`", other.escape_debug()),
+            )
+            .with_label("not part of RON syntax")),
         }
     }
 
@@ -128,8 +148,11 @@ impl<'a> Lexer<'a> {
             i += 1;
         }
         // `-inf` and `-NaN` are words, not numbers; let the parser report them.
-        while i < bytes.len() && (bytes[i].is_ascii_alphanumeric() || bytes[i] == b'.' || bytes[i] == b'_'
-            || ((bytes[i] == b'-' || bytes[i] == b'+') && matches!(bytes[i - 1], b'e' | b'E')))
+        while i < bytes.len()
+            && (bytes[i].is_ascii_alphanumeric()
+                || bytes[i] == b'.'
+                || bytes[i] == b'_'
+                || ((bytes[i] == b'-' || bytes[i] == b'+') && matches!(bytes[i - 1], b'e' | b'E')))
         {
             i += 1;
         }
@@ -144,9 +167,13 @@ impl<'a> Lexer<'a> {
         if body.chars().next().is_some_and(|c| c.is_alphabetic()) {
             let word = body.to_string();
             let sign = if cleaned.starts_with('-') { "-" } else { "" };
-            return Err(Diagnostic::new(ErrorKind::Value, span, format!("`{sign}{word}` is not a finite number"))
-                .with_label("numbers in scenes must be finite")
-                .with_help("write a finite decimal number such as 1.0 or 1e6"));
+            return Err(Diagnostic::new(
+                ErrorKind::Value,
+                span,
+                format!("`{sign}{word}` is not a finite number"),
+            )
+            .with_label("numbers in scenes must be finite")
+            .with_help("write a finite decimal number such as 1.0 or 1e6"));
         }
         let parsed = if let Some(hex) = body.strip_prefix("0x") {
             i64::from_str_radix(hex, 16).ok().map(|v| v as f64)
@@ -156,10 +183,16 @@ impl<'a> Lexer<'a> {
         match parsed {
             Some(v) => {
                 let v = if cleaned.starts_with('-') { -v } else { v };
-                Ok(Token { tok: Tok::Number(v), span })
+                Ok(Token {
+                    tok: Tok::Number(v),
+                    span,
+                })
             }
-            None => Err(syntax(span, format!("`{text}` is not a valid number"))
-                .with_label("expected digits, an optional `.` and an optional exponent such as `e-3`")),
+            None => Err(
+                syntax(span, format!("`{text}` is not a valid number")).with_label(
+                    "expected digits, an optional `.` and an optional exponent such as `e-3`",
+                ),
+            ),
         }
     }
 
@@ -171,7 +204,10 @@ impl<'a> Lexer<'a> {
             match c {
                 '"' => {
                     self.pos = start + 1 + i + 1;
-                    return Ok(Token { tok: Tok::Str { text, exact }, span: Span::new(start, self.pos) });
+                    return Ok(Token {
+                        tok: Tok::Str { text, exact },
+                        span: Span::new(start, self.pos),
+                    });
                 }
                 '\\' => {
                     exact = false;
@@ -186,8 +222,11 @@ impl<'a> Lexer<'a> {
                         '"' => '"',
                         '\'' => '\'',
                         _ => {
-                            return Err(syntax(esc_span, format!("unknown escape `\\{}` in string", e.escape_debug()))
-                                .with_help("the escapes are \\n \\t \\r \\0 \\\\ \\\" and \\'"));
+                            return Err(syntax(
+                                esc_span,
+                                format!("unknown escape `\\{}` in string", e.escape_debug()),
+                            )
+                            .with_help("the escapes are \\n \\t \\r \\0 \\\\ \\\" and \\'"));
                         }
                     });
                 }
@@ -228,7 +267,10 @@ mod tests {
                 Tok::Colon,
                 Tok::Number(-15.0),
                 Tok::Close(')'),
-                Tok::Str { text: "s\n".into(), exact: false },
+                Tok::Str {
+                    text: "s\n".into(),
+                    exact: false
+                },
             ]
         );
     }

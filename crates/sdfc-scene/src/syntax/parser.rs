@@ -13,16 +13,32 @@ pub const MAX_DEPTH: usize = 256;
 
 /// Parses a whole document: exactly one value, then end of input.
 pub fn parse(src: &str) -> Result<Value, Diagnostic> {
-    let mut p = Parser { lexer: Lexer::new(src), buf: VecDeque::new(), depth: 0, src_len: src.len() };
+    let mut p = Parser {
+        lexer: Lexer::new(src),
+        buf: VecDeque::new(),
+        depth: 0,
+        src_len: src.len(),
+    };
     if p.peek()?.tok == Tok::Eof {
-        return Err(Diagnostic::new(ErrorKind::Syntax, Span::new(0, 0), "the scene file is empty")
-            .with_help("a scene starts with `Scene(root: ...)`; see docs/language.md"));
+        return Err(Diagnostic::new(
+            ErrorKind::Syntax,
+            Span::new(0, 0),
+            "the scene file is empty",
+        )
+        .with_help("a scene starts with `Scene(root: ...)`; see docs/language.md"));
     }
     let value = p.value()?;
     let next = p.next()?;
     if next.tok != Tok::Eof {
-        return Err(Diagnostic::new(ErrorKind::Syntax, next.span, format!("unexpected {} after the end of the scene", describe(&next.tok)))
-            .with_label("the scene value already ended before this"));
+        return Err(Diagnostic::new(
+            ErrorKind::Syntax,
+            next.span,
+            format!(
+                "unexpected {} after the end of the scene",
+                describe(&next.tok)
+            ),
+        )
+        .with_label("the scene value already ended before this"));
     }
     Ok(value)
 }
@@ -65,11 +81,18 @@ impl Parser<'_> {
     }
 
     fn unexpected(&self, t: &Token, expected: &str) -> Diagnostic {
-        let d = Diagnostic::new(ErrorKind::Syntax, t.span, format!("expected {expected}, found {}", describe(&t.tok)));
+        let d = Diagnostic::new(
+            ErrorKind::Syntax,
+            t.span,
+            format!("expected {expected}, found {}", describe(&t.tok)),
+        );
         if t.tok == Tok::Eof {
-            Diagnostic { span: Span::new(self.src_len, self.src_len), ..d }
-                .with_label("the file ends here")
-                .with_help("the file looks truncated: close every open bracket")
+            Diagnostic {
+                span: Span::new(self.src_len, self.src_len),
+                ..d
+            }
+            .with_label("the file ends here")
+            .with_help("the file looks truncated: close every open bracket")
         } else {
             d.with_label(format!("expected {expected}"))
         }
@@ -87,15 +110,30 @@ impl Parser<'_> {
     fn value(&mut self) -> Result<Value, Diagnostic> {
         let t = self.next()?;
         match t.tok {
-            Tok::Number(n) => Ok(Value { kind: ValueKind::Number(n), span: t.span }),
-            Tok::Str { text, exact } => Ok(Value { kind: ValueKind::Str { text, exact }, span: t.span }),
+            Tok::Number(n) => Ok(Value {
+                kind: ValueKind::Number(n),
+                span: t.span,
+            }),
+            Tok::Str { text, exact } => Ok(Value {
+                kind: ValueKind::Str { text, exact },
+                span: t.span,
+            }),
             Tok::Ident(name) => {
                 match name.as_str() {
-                    "true" | "false" => return Ok(Value { kind: ValueKind::Bool(name == "true"), span: t.span }),
+                    "true" | "false" => {
+                        return Ok(Value {
+                            kind: ValueKind::Bool(name == "true"),
+                            span: t.span,
+                        });
+                    }
                     "inf" | "NaN" | "nan" | "infinity" | "Infinity" => {
-                        return Err(Diagnostic::new(ErrorKind::Value, t.span, format!("`{name}` is not a finite number"))
-                            .with_label("numbers in scenes must be finite")
-                            .with_help("write a finite decimal number such as 1.0 or 1e6"));
+                        return Err(Diagnostic::new(
+                            ErrorKind::Value,
+                            t.span,
+                            format!("`{name}` is not a finite number"),
+                        )
+                        .with_label("numbers in scenes must be finite")
+                        .with_help("write a finite decimal number such as 1.0 or 1e6"));
                     }
                     _ => {}
                 }
@@ -103,16 +141,25 @@ impl Parser<'_> {
                     let open = self.next()?;
                     let (body, end) = self.body(open.span)?;
                     Ok(Value {
-                        kind: ValueKind::Struct { name: Some(Spanned::new(name, t.span)), body },
+                        kind: ValueKind::Struct {
+                            name: Some(Spanned::new(name, t.span)),
+                            body,
+                        },
                         span: t.span.join(end),
                     })
                 } else {
-                    Ok(Value { kind: ValueKind::Ident(name), span: t.span })
+                    Ok(Value {
+                        kind: ValueKind::Ident(name),
+                        span: t.span,
+                    })
                 }
             }
             Tok::Open('(') => {
                 let (body, end) = self.body(t.span)?;
-                Ok(Value { kind: ValueKind::Struct { name: None, body }, span: t.span.join(end) })
+                Ok(Value {
+                    kind: ValueKind::Struct { name: None, body },
+                    span: t.span.join(end),
+                })
             }
             Tok::Open('[') => self.list(t.span),
             Tok::Open('{') => self.map(t.span),
@@ -130,8 +177,13 @@ impl Parser<'_> {
             return Ok((Body::Tuple(vec![]), first.span));
         }
         // A named body starts with `ident :`; look at the token after the identifier.
-        let named = matches!(first.tok, Tok::Ident(_)) && matches!(self.peek_at(1)?.tok, Tok::Colon);
-        let result = if named { self.named_items(open) } else { self.tuple_items(open) };
+        let named =
+            matches!(first.tok, Tok::Ident(_)) && matches!(self.peek_at(1)?.tok, Tok::Colon);
+        let result = if named {
+            self.named_items(open)
+        } else {
+            self.tuple_items(open)
+        };
         self.depth -= 1;
         result
     }
@@ -144,13 +196,19 @@ impl Parser<'_> {
                 Tok::Close(')') => return Ok((Body::Named(fields), t.span)),
                 Tok::Ident(name) => {
                     if fields.iter().any(|(f, _)| f.value == name) {
-                        return Err(Diagnostic::new(ErrorKind::Schema, t.span, format!("field `{name}` is given twice"))
-                            .with_label("second value for this field")
-                            .with_help("remove one of the two"));
+                        return Err(Diagnostic::new(
+                            ErrorKind::Schema,
+                            t.span,
+                            format!("field `{name}` is given twice"),
+                        )
+                        .with_label("second value for this field")
+                        .with_help("remove one of the two"));
                     }
                     let colon = self.next()?;
                     if colon.tok != Tok::Colon {
-                        return Err(self.unexpected(&colon, &format!("`:` after the field name `{name}`")));
+                        return Err(
+                            self.unexpected(&colon, &format!("`:` after the field name `{name}`"))
+                        );
                     }
                     let v = self.value()?;
                     fields.push((Spanned::new(name, t.span), v));
@@ -180,7 +238,10 @@ impl Parser<'_> {
             if let Tok::Close(']') = self.peek()?.tok {
                 let t = self.next()?;
                 self.depth -= 1;
-                return Ok(Value { kind: ValueKind::List(items), span: open.join(t.span) });
+                return Ok(Value {
+                    kind: ValueKind::List(items),
+                    span: open.join(t.span),
+                });
             }
             items.push(self.value()?);
             self.separator(']', open)?;
@@ -194,7 +255,10 @@ impl Parser<'_> {
             if let Tok::Close('}') = self.peek()?.tok {
                 let t = self.next()?;
                 self.depth -= 1;
-                return Ok(Value { kind: ValueKind::Map(entries), span: open.join(t.span) });
+                return Ok(Value {
+                    kind: ValueKind::Map(entries),
+                    span: open.join(t.span),
+                });
             }
             let k = self.value()?;
             let colon = self.next()?;
@@ -215,19 +279,34 @@ impl Parser<'_> {
                 self.next()?;
                 if let Tok::Comma = self.peek()?.tok {
                     let extra = self.peek()?.span;
-                    return Err(Diagnostic::new(ErrorKind::Syntax, extra, "two commas in a row")
-                        .with_label("stray comma")
-                        .with_help("remove the extra `,`"));
+                    return Err(
+                        Diagnostic::new(ErrorKind::Syntax, extra, "two commas in a row")
+                            .with_label("stray comma")
+                            .with_help("remove the extra `,`"),
+                    );
                 }
                 Ok(())
             }
             Tok::Close(c) if c == close => Ok(()),
-            Tok::Close(c) => Err(Diagnostic::new(ErrorKind::Syntax, t.span, format!("mismatched `{c}`"))
-                .with_label(format!("expected `{close}` to close the bracket opened earlier"))
-                .with_help(format!("check the brackets: each `{}` needs a matching `{close}`", closer_of(close)))),
-            Tok::Eof => Err(Diagnostic::new(ErrorKind::Syntax, open, format!("unclosed `{}`", closer_of(close)))
-                .with_label(format!("this is never closed with `{close}`"))
-                .with_help("the file looks truncated: close every open bracket")),
+            Tok::Close(c) => {
+                Err(
+                    Diagnostic::new(ErrorKind::Syntax, t.span, format!("mismatched `{c}`"))
+                        .with_label(format!(
+                            "expected `{close}` to close the bracket opened earlier"
+                        ))
+                        .with_help(format!(
+                            "check the brackets: each `{}` needs a matching `{close}`",
+                            closer_of(close)
+                        )),
+                )
+            }
+            Tok::Eof => Err(Diagnostic::new(
+                ErrorKind::Syntax,
+                open,
+                format!("unclosed `{}`", closer_of(close)),
+            )
+            .with_label(format!("this is never closed with `{close}`"))
+            .with_help("the file looks truncated: close every open bracket")),
             _ => Err(self.unexpected(&t, &format!("`,` or `{close}`"))),
         }
     }

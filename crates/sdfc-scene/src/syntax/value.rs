@@ -24,7 +24,10 @@ pub enum ValueKind {
     /// A bare identifier such as `None`, `Y` or `Sky`.
     Ident(String),
     /// `Name(...)` or `(...)`: a struct, tuple, or enum variant with its payload.
-    Struct { name: Option<Spanned<String>>, body: Body },
+    Struct {
+        name: Option<Spanned<String>>,
+        body: Body,
+    },
     /// `[a, b, ...]`.
     List(Vec<Value>),
     /// `{k: v, ...}`.
@@ -61,9 +64,19 @@ impl Value {
             ValueKind::Bool(b) => format!("`{b}`"),
             ValueKind::Ident(i) => format!("`{i}`"),
             ValueKind::Struct { name: Some(n), .. } => format!("`{}(...)`", n.value),
-            ValueKind::Struct { name: None, body: Body::Named(_) } => "a `(field: value)` struct".into(),
-            ValueKind::Struct { name: None, body: Body::Tuple(items) } => {
-                format!("a tuple of {} element{}", items.len(), if items.len() == 1 { "" } else { "s" })
+            ValueKind::Struct {
+                name: None,
+                body: Body::Named(_),
+            } => "a `(field: value)` struct".into(),
+            ValueKind::Struct {
+                name: None,
+                body: Body::Tuple(items),
+            } => {
+                format!(
+                    "a tuple of {} element{}",
+                    items.len(),
+                    if items.len() == 1 { "" } else { "s" }
+                )
             }
             ValueKind::List(_) => "a list".into(),
             ValueKind::Map(_) => "a map".into(),

@@ -1,0 +1,81 @@
+//! Invariant 5: every scene's field is a valid distance bound, |f(a) - f(b)| <= |a - b|,
+//! checked by sampling random point pairs; and folding never changes the field.
+
+use glam::Vec3;
+use proptest::prelude::*;
+use sdfc_ir::eval::Frame;
+use sdfc_ir::{Options, Program, lower};
+
+fn program(root: &str, optimize: bool) -> Program {
+    let src = format!("Scene(root: {root})");
+    let scene = sdfc_scene::parse_str(&src).unwrap_or_else(|e| panic!("{root}: {e:?}"));
+    lower(&scene, "t.ron", &src, "t", Options { optimize })
+        .unwrap_or_else(|e| panic!("{root}: {e:?}"))
+}
+
+/// One example of every primitive and operator, including the warps the compiler corrects.
+const SHAPES: &[&str] = &[
+    "Sphere(radius: 1)",
+    "Box(half_size: (1, 0.5, 2))",
+    "CheapBox(half_size: 1)",
+    "RoundBox(half_size: 1, radius: 0.3)",
+    "Plane(normal: (1, 2, 3), offset: 0.5)",
+    "Torus(major: 3, minor: 1, axis: X)",
+    "Cylinder(radius: 1, half_height: 2, axis: Z)",
+    "Capsule(radius: 0.5, half_height: 1)",
+    "Ellipsoid(radii: (1, 2, 3))",
+    "Rotate(euler: (30, 45, 60), child: Box(half_size: 1))",
+    "Scale(by: 2.5, child: Box(half_size: 1))",
+    "Scale(by: (1, 3, 0.5), child: Sphere(radius: 1))",
+    "SmoothUnion(k: 0.5, children: [Sphere(radius: 1), Translate(by: (1.5, 0, 0), child: Box(half_size: 0.7))])",
+    "SmoothIntersection(k: 0.5, children: [Sphere(radius: 1.5), Box(half_size: 1)])",
+    "SmoothDifference(k: 0.3, children: [Box(half_size: 1), Sphere(radius: 1.2)])",
+    "Difference([Box(half_size: 1), Sphere(radius: 1.2)])",
+    "Onion(thickness: 0.1, child: Sphere(radius: 1))",
+    "Round(radius: 0.5, child: Box(half_size: 1))",
+    "Repeat(period: (4, 0, 4), child: Sphere(radius: 1))",
+    "RepeatLimited(period: 3, count: (3, 2, 1), child: Box(half_size: 0.5))",
+    "Mirror(axes: [X, Z], child: Translate(by: (2, 0, 1), child: Sphere(radius: 0.5)))",
+    "Twist(axis: Y, rate: 180, child: Box(half_size: 1))",
+    "Twist(axis: X, rate: 45, curve: 10, child: Torus(major: 3, minor: 1))",
+    "Taper(axis: Y, base: 2, rate: 1, child: Box(half_size: 1))",
+    "Bend(rate: 30, child: Box(half_size: (2, 0.3, 0.3)))",
+    "Translate(by: (0, 3, 0), child: Scale(by: (1, 4, 1), child: Taper(base: 2, rate: 1, child: Twist(rate: 180, child: Box(half_size: 1)))))",
+];
+
+fn point() -> impl Strategy<Value = Vec3> {
+    (-8.0f32..8.0, -8.0f32..8.0, -8.0f32..8.0).prop_map(|(x, y, z)| Vec3::new(x, y, z))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    #[test]
+    fn every_field_is_a_valid_distance_bound(shape in 0..SHAPES.len(), a in point(), dir in point(), len in 0.001f32..3.0) {
+        let p = program(SHAPES[shape], true);
+        let f = Frame::new(&p, 0.7);
+        let b = a + dir.normalize_or_zero() * len;
+        let (fa, fb) = (f.distance(a), f.distance(b));
+        prop_assert!(fa.is_finite() && fb.is_finite());
+        // A little slack for f32 rounding.
+        prop_assert!((fa - fb).abs() <= (a - b).length() * 1.0005 + 1e-4, "{}: |{fa} - {fb}| > {}", SHAPES[shape], (a - b).length());
+    }
+
+    #[test]
+    fn folding_does_not_change_the_field(shape in 0..SHAPES.len(), a in point()) {
+        let folded = program(SHAPES[shape], true);
+        let plain = program(SHAPES[shape], false);
+        let (x, y) = (Frame::new(&folded, 1.3).distance(a), Frame::new(&plain, 1.3).distance(a));
+        prop_assert!((x - y).abs() <= 1e-4 * (1.0 + x.abs()), "{}: {x} vs {y}", SHAPES[shape]);
+    }
+}
+
+#[test]
+fn the_compiler_reports_a_bound_of_at_most_one_for_every_scene() {
+    for s in SHAPES {
+        let p = program(s, true);
+        let mut b = sdfc_ir::bounds::Bounds::new(&p.graph, &p.pool);
+        let l = sdfc_ir::lipschitz::lipschitz(&p.graph, &p.pool, &mut b, p.root);
+        assert!(l <= 1.0 + 1e-4, "{s}: {l}");
+    }
+}

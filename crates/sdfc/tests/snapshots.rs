@@ -1,0 +1,147 @@
+//! Every committed scene compiled for every target: snapshots of the exact text (reviewed and
+//! committed under tests/snapshots), and the GLSL dialects checked by Khronos glslangValidator.
+
+use sdfc_codegen::{Stage, Target};
+
+fn scenes() -> Vec<String> {
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../");
+    let mut out = vec![];
+    for dir in ["scenes", "scenes/appendix"] {
+        let mut names: Vec<String> = std::fs::read_dir(format!("{root}{dir}"))
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .filter(|n| n.ends_with(".ron"))
+            .collect();
+        names.sort();
+        out.extend(names.into_iter().map(|n| format!("{dir}/{n}")));
+    }
+    out
+}
+
+fn compile(scene: &str, target: Target, stage: Stage) -> String {
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../");
+    let text = std::fs::read(format!("{root}{scene}")).unwrap();
+    let loaded = sdfc_scene::from_bytes(scene, &text).unwrap();
+    let program = sdfc_ir::compile(&loaded).unwrap();
+    sdfc_codegen::generate(&program, target, stage).unwrap()
+}
+
+#[test]
+fn shader_snapshots() {
+    for scene in scenes() {
+        for target in Target::ALL {
+            let name = format!(
+                "{}__{}",
+                scene.trim_end_matches(".ron").replace('/', "__"),
+                target.name()
+            );
+            insta::assert_snapshot!(name, compile(&scene, target, Stage::Fragment));
+        }
+    }
+}
+
+/// glslangValidator must be present wherever the tests run (CI installs glslang-tools); a
+/// missing validator fails rather than silently skipping the dialect checks.
+fn glslang(stage: &str, source: &str, vulkan: bool) -> Result<(), String> {
+    let dir = std::env::temp_dir().join(format!("sdfc-glslang-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(format!("shader.{stage}"));
+    std::fs::write(&path, source).unwrap();
+    let mut cmd = std::process::Command::new("glslangValidator");
+    if vulkan {
+        // GLSL 4.50 targets Vulkan: compile to SPIR-V as a Vulkan driver would.
+        cmd.arg("-V")
+            .arg("-o")
+            .arg(dir.join(format!("shader.{stage}.spv")));
+    }
+    let out = cmd.arg(&path).output().map_err(|e| {
+        format!("glslangValidator could not run ({e}); install Debian's glslang-tools")
+    })?;
+    if out.status.success() {
+        Ok(())
+    } else {
+        Err(format!(
+            "{}{}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        ))
+    }
+}
+
+/// Shadertoy's own wrapper around mainImage, as WebGL2 compiles it.
+fn shadertoy_host(code: &str) -> String {
+    format!(
+        "#version 300 es\nprecision highp float;\nprecision highp int;\nuniform vec3 iResolution;\nuniform float iTime;\nuniform vec4 iMouse;\nout vec4 shadertoy_out;\n{code}\nvoid main() {{ mainImage(shadertoy_out, gl_FragCoord.xy); }}\n"
+    )
+}
+
+#[test]
+fn glsl_dialects_pass_glslang_validator() {
+    for scene in scenes() {
+        for target in [
+            Target::Glsl450,
+            Target::Glsl330,
+            Target::Glsl300es,
+            Target::Shadertoy,
+        ] {
+            let code = compile(&scene, target, Stage::Fragment);
+            let code = if target == Target::Shadertoy {
+                shadertoy_host(&code)
+            } else {
+                code
+            };
+            if let Err(e) = glslang("frag", &code, target == Target::Glsl450) {
+                panic!("{scene} {}: {e}", target.name());
+            }
+        }
+    }
+    for target in [Target::Glsl450, Target::Glsl330, Target::Glsl300es] {
+        let code = compile("scenes/task1.ron", target, Stage::Vertex);
+        if let Err(e) = glslang("vert", &code, target == Target::Glsl450) {
+            panic!("vertex {}: {e}", target.name());
+        }
+    }
+}
+
+#[test]
+fn no_unused_prelude_items_are_emitted() {
+    let text = compile("scenes/task1.ron", Target::Wgsl, Stage::Fragment);
+    for absent in [
+        "sd_torus",
+        "shadow_soft",
+        "distance_bands",
+        "guard_box",
+        "sample_smooth",
+    ] {
+        assert!(!text.contains(absent), "task 1 carries unused `{absent}`");
+    }
+    let t5 = compile("scenes/task5.ron", Target::Wgsl, Stage::Fragment);
+    assert!(t5.contains("shadow_soft(") && t5.contains("sd_torus(p.xzy"));
+}
+
+#[test]
+fn identity_wrappers_compile_to_the_same_code() {
+    let strip = |s: &str| {
+        s.lines()
+            .filter(|l| !l.trim_start().starts_with("//"))
+            .map(|l| l.split(" //").next().unwrap())
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    let shader = |src: &str| {
+        let loaded = sdfc_scene::from_bytes("x.ron", src.as_bytes()).unwrap();
+        sdfc_codegen::generate(
+            &sdfc_ir::compile(&loaded).unwrap(),
+            Target::Glsl330,
+            Stage::Fragment,
+        )
+        .unwrap()
+    };
+    let bare = shader(
+        "Scene(root: Union([Box(half_size: 1), Translate(by: (1, 0, 1), child: Sphere(radius: 1))]))",
+    );
+    let wrapped = shader(
+        "Scene(root: Translate(by: (0, 0, 0), child: Scale(by: 1, child: Rotate(axis: (0, 1, 0), degrees: 0, child: Union([Union([Round(radius: 0, child: Box(half_size: 1))]), Translate(by: (0.5, 0, 0), child: Translate(by: (0.5, 0, 1), child: SmoothUnion(k: 0, children: [Sphere(radius: \"2 - 1\")])))])))))",
+    );
+    assert_eq!(strip(&bare), strip(&wrapped));
+}
