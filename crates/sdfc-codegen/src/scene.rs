@@ -24,19 +24,31 @@ pub fn generate(p: &Program) -> SceneCode {
     let mut g = Gen {
         p,
         names: HashMap::new(),
+        parts: Default::default(),
+        parts_done: Default::default(),
     };
     g.name_defs();
     let mut early = vec![];
+    let mut push = |f: Function, g: &Gen| {
+        let mut parts = g.parts.borrow_mut();
+        g.parts_done.set(g.parts_done.get() + parts.len());
+        early.append(&mut parts);
+        early.push(f);
+    };
     for def in g.def_order() {
-        early.push(g.def_function(def));
+        push(g.def_function(def), &g);
     }
-    early.push(g.scene_function());
+    push(g.scene_function(), &g);
     let mut used_materials = BTreeSet::new();
     let sample = g.sample_function(&mut used_materials);
-    for m in used_materials {
-        early.push(g.material_function(m));
+    let materials: Vec<Function> = used_materials
+        .into_iter()
+        .map(|m| g.material_function(m))
+        .collect();
+    for m in materials {
+        push(m, &g);
     }
-    early.push(sample);
+    push(sample, &g);
     let late = vec![g.lights_function(), g.background_function()];
     SceneCode {
         consts: g.consts(),
@@ -48,6 +60,10 @@ pub fn generate(p: &Program) -> SceneCode {
 struct Gen<'a> {
     p: &'a Program,
     names: HashMap<usize, String>,
+    /// Helper functions split off large unions, emitted before the function that calls them.
+    parts: std::cell::RefCell<Vec<Function>>,
+    /// How many helper functions were already emitted (for unique names).
+    parts_done: std::cell::Cell<usize>,
 }
 
 /// Variable numbering and statements of the function being built.
@@ -502,13 +518,33 @@ impl Gen<'_> {
         let comment = self.origin(n);
         let nary = |b: &mut Body, c: &[N], f: &dyn Fn(Ex, Ex) -> Ex| {
             let mut acc = self.dist(b, c[0], p, own_def);
-            for &c in &c[1..] {
-                let d = self.dist(b, c, p, own_def);
+            for (i, &child) in c[1..].iter().enumerate() {
+                let d = self.dist(b, child, p, own_def);
                 acc = f(acc, d);
+                // Long unions become a flat run of bindings, not one deeply nested expression.
+                if i % CHAIN == CHAIN - 1 && i + 2 < c.len() {
+                    acc = b.bind('d', Ty::F32, acc, None);
+                }
             }
             acc
         };
         let value = match node {
+            Node::Union(c) if c.len() > PART => {
+                // A union of many children is split into helper functions of PART children,
+                // which keeps every function small for naga and for GPU compilers.
+                let calls: Vec<Ex> = c
+                    .chunks(PART)
+                    .map(|chunk| self.part(chunk, p, own_def))
+                    .collect();
+                let mut acc = calls[0].clone();
+                for (i, call) in calls[1..].iter().enumerate() {
+                    acc = Ex::call("min", vec![acc, call.clone()]);
+                    if i % CHAIN == CHAIN - 1 && i + 2 < calls.len() {
+                        acc = b.bind('d', Ty::F32, acc, None);
+                    }
+                }
+                return b.bind('d', Ty::F32, acc, comment);
+            }
             Node::Union(c) => nary(b, c, &|a, d| Ex::call("min", vec![a, d])),
             Node::Intersection(c) => nary(b, c, &|a, d| Ex::call("max", vec![a, d])),
             Node::Difference(c) => {
@@ -545,6 +581,34 @@ impl Gen<'_> {
             return value;
         }
         b.bind('d', Ty::F32, value, comment)
+    }
+
+    /// A helper function computing the union of `children` at the caller's point `p`.
+    fn part(&self, children: &[N], p: &Ex, own_def: Option<usize>) -> Ex {
+        let index = self.parts.borrow().len() + self.parts_done.get();
+        let name = format!("sdf_part{index}");
+        let mut b = Body::new();
+        let q = Ex::var("p");
+        let mut acc = self.dist(&mut b, children[0], &q, own_def);
+        for (i, &c) in children[1..].iter().enumerate() {
+            let d = self.dist(&mut b, c, &q, own_def);
+            acc = Ex::call("min", vec![acc, d]);
+            if i % CHAIN == CHAIN - 1 && i + 2 < children.len() {
+                acc = b.bind('d', Ty::F32, acc, None);
+            }
+        }
+        b.stmts.push(St::Return(acc));
+        self.parts.borrow_mut().push(Function {
+            doc: vec![format!(
+                "Part {index} of a large union: {} of its children.",
+                children.len()
+            )],
+            name: name.clone(),
+            params: vec![("p".into(), Ty::Vec3)],
+            ret: Ty::F32,
+            body: b.stmts,
+        });
+        Ex::call(name, vec![p.clone()])
     }
 
     fn def_function(&self, def: usize) -> Function {
@@ -631,7 +695,11 @@ impl Gen<'_> {
     ) -> Ex {
         if !self.has_paint(n, memo) {
             used.insert(material);
-            let d = self.dist(b, n, p, None);
+            let d = if n == self.p.root {
+                Ex::call("sdf_scene", vec![p.clone()])
+            } else {
+                self.dist(b, n, p, None)
+            };
             return Ex::call(
                 format!("material_{}", self.material_ident(material)),
                 vec![Ex::var("pw"), d],
@@ -651,9 +719,12 @@ impl Gen<'_> {
                     _ => "sample_difference",
                 };
                 let mut acc = self.sample(b, c[0], p, material, used, memo);
-                for &c in &c[1..] {
-                    let s = self.sample(b, c, p, material, used, memo);
+                for (i, &child) in c[1..].iter().enumerate() {
+                    let s = self.sample(b, child, p, material, used, memo);
                     acc = Ex::call(f, vec![acc, s]);
+                    if i % CHAIN == CHAIN - 1 && i + 2 < c.len() {
+                        acc = b.bind('s', Ty::Sample, acc, None);
+                    }
                 }
                 acc
             }
@@ -990,6 +1061,12 @@ impl Gen<'_> {
         ]
     }
 }
+
+/// How many children an n-ary operation combines in one expression before binding a variable.
+const CHAIN: usize = 8;
+
+/// The most children of a union computed in one function.
+const PART: usize = 64;
 
 /// Most steps a shadow ray takes.
 pub const SHADOW_STEPS: i32 = 256;

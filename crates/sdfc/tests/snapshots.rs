@@ -145,3 +145,28 @@ fn identity_wrappers_compile_to_the_same_code() {
     );
     assert_eq!(strip(&bare), strip(&wrapped));
 }
+
+#[test]
+fn large_unions_split_into_small_functions_that_validate() {
+    let spheres: Vec<String> = (0..1000)
+        .map(|i| {
+            format!(
+                "Translate(by: ({}, 0, {}), child: Sphere(radius: 0.4))",
+                i % 40,
+                i / 40
+            )
+        })
+        .collect();
+    let src = format!("Scene(root: Union([{}]))", spheres.join(", "));
+    let loaded = sdfc_scene::from_bytes("big.ron", src.as_bytes()).unwrap();
+    let program = sdfc_ir::compile(&loaded).unwrap();
+    for target in Target::ALL {
+        let text = sdfc_codegen::generate(&program, target, Stage::Fragment).unwrap();
+        assert_eq!(
+            text.matches("Part ").count(),
+            1000_usize.div_ceil(64),
+            "{}",
+            target.name()
+        );
+    }
+}
