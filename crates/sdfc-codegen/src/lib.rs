@@ -82,6 +82,14 @@ pub fn generate(
     Ok(out)
 }
 
+/// The WGSL module plus `fs_steps`, an entry point that writes each pixel's primary-ray step
+/// count to the red channel of a float target; renderers use it for step statistics.
+pub fn generate_with_steps(program: &Program) -> Result<String, ValidationError> {
+    let text = generate(program, Target::Wgsl, Stage::Fragment)? + target::WGSL_STEPS_ENTRY;
+    validate::wgsl(&text)?;
+    Ok(text)
+}
+
 fn vertex(target: Target, header: &str) -> Result<String, ValidationError> {
     match target {
         Target::Wgsl => {

@@ -1003,6 +1003,7 @@ impl Gen<'_> {
 
     fn consts(&self) -> Vec<Const> {
         let s = self.p.settings;
+        let k = self.p.march_constants();
         let c = |name: &str, ty, value, doc: &str| Const {
             name: name.into(),
             ty,
@@ -1031,31 +1032,31 @@ impl Gen<'_> {
             c(
                 "NORMAL_EPSILON",
                 Ty::F32,
-                Ex::F(s.epsilon),
+                Ex::F(k.normal_epsilon),
                 "Offset for the normal's central differences.",
             ),
             c(
                 "SHADOW_BIAS",
                 Ty::F32,
-                Ex::F(2.0 * s.epsilon),
+                Ex::F(k.shadow_bias),
                 "Shadow rays start this far off the surface.",
             ),
             c(
                 "SHADOW_START",
                 Ty::F32,
-                Ex::F(10.0 * s.epsilon),
+                Ex::F(k.shadow_start),
                 "Shadow rays skip this much before testing.",
             ),
             c(
                 "SHADOW_STEPS",
                 Ty::I32,
-                Ex::I(SHADOW_STEPS),
+                Ex::I(k.shadow_steps as i32),
                 "Most steps a shadow ray takes.",
             ),
             c(
                 "STEP_VIEW_SCALE",
                 Ty::F32,
-                Ex::F(s.max_steps.min(256) as f32),
+                Ex::F(k.step_view_scale),
                 "Step count shown as white in the step view.",
             ),
         ]
@@ -1067,6 +1068,3 @@ const CHAIN: usize = 8;
 
 /// The most children of a union computed in one function.
 const PART: usize = 64;
-
-/// Most steps a shadow ray takes.
-pub const SHADOW_STEPS: i32 = 256;

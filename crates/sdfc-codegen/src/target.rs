@@ -150,6 +150,17 @@ fn fs_main(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
 }
 ";
 
+/// The step-statistics entry point appended by [`crate::generate_with_steps`].
+pub const WGSL_STEPS_ENTRY: &str = "
+// Step statistics: the primary ray's step count in red, for an R32Float target.
+@fragment
+fn fs_steps(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
+    let rd = camera_ray(frag.xy, u.resolution, u.camera_position, u.camera_target, u.fov_y);
+    let hit = march(u.camera_position, rd);
+    return vec4<f32>(hit.y, 0.0, 0.0, 1.0);
+}
+";
+
 /// The GLSL 4.50 uniform block: the same fields and layout as WGSL's.
 pub const GLSL450_UNIFORMS: &str = "\
 // Host interface (docs/host-interface.md): one std140 uniform block, 48 bytes.

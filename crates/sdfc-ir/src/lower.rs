@@ -859,7 +859,7 @@ fn presets(focus: &Aabb) -> Vec<(String, Camera)> {
     let (c, h) = focus.centre_half();
     let radius = (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]).sqrt().max(0.5);
     let fov = 45f32.to_radians();
-    let dist = radius / (fov * 0.5).sin() * 1.05;
+    let dist = radius / (fov * 0.5).sin() * 0.85;
     let at = |d: [f32; 3]| {
         let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
         Camera {

@@ -223,3 +223,33 @@ impl Program {
         self.pool.len()
     }
 }
+
+/// Constants of the march, shading and step view derived from the settings; the shaders and
+/// the CPU renderer both read them from here.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MarchConstants {
+    /// Offset of the normal's central differences.
+    pub normal_epsilon: f32,
+    /// Shadow rays start this far off the surface, along the normal.
+    pub shadow_bias: f32,
+    /// Shadow rays skip this much before testing.
+    pub shadow_start: f32,
+    /// Most steps a shadow ray takes.
+    pub shadow_steps: u32,
+    /// The step count shown as white in the step view.
+    pub step_view_scale: f32,
+}
+
+impl Program {
+    /// The derived march constants.
+    pub fn march_constants(&self) -> MarchConstants {
+        let e = self.settings.epsilon;
+        MarchConstants {
+            normal_epsilon: e,
+            shadow_bias: 2.0 * e,
+            shadow_start: 10.0 * e,
+            shadow_steps: 256,
+            step_view_scale: self.settings.max_steps.min(256) as f32,
+        }
+    }
+}

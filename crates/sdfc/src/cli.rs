@@ -48,6 +48,95 @@ pub enum Command {
         #[arg(num_args = 3, value_names = ["X", "Y", "Z"], allow_negative_numbers = true)]
         point: Vec<f32>,
     },
+
+    /// Render a scene to PNG, on the GPU when there is one, else on the CPU.
+    Render {
+        /// The scene file.
+        file: String,
+        /// The PNG to write.
+        #[arg(short, long)]
+        output: String,
+        /// Image width in pixels.
+        #[arg(long, default_value_t = 640)]
+        width: u32,
+        /// Image height in pixels.
+        #[arg(long, default_value_t = 480)]
+        height: u32,
+        /// A named camera (default: the scene's screenshot camera).
+        #[arg(long, conflicts_with = "camera_position")]
+        camera: Option<String>,
+        /// Eye position `X,Y,Z` (instead of a named camera).
+        #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
+        camera_position: Option<String>,
+        /// Point looked at `X,Y,Z` (default: the screenshot camera's target).
+        #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
+        camera_target: Option<String>,
+        /// Vertical field of view in degrees (default: the camera's).
+        #[arg(long)]
+        fov: Option<f32>,
+        /// Time in seconds for animated scenes.
+        #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+        time: f32,
+        /// Shaded image or step-count view.
+        #[arg(long, value_enum, default_value = "shaded")]
+        view: ViewArg,
+        /// Where to render.
+        #[arg(long, value_enum, default_value = "auto")]
+        device: DeviceArg,
+        /// Which generated shader the GPU runs.
+        #[arg(long, value_enum, default_value = "wgsl")]
+        target: RenderTargetArg,
+    },
+    /// Render the tick's six tasks: TaskN.png and "fragment_shader - TaskN.glsl" (GLSL 3.30).
+    Tasks {
+        /// Output folder.
+        #[arg(long, default_value = "out")]
+        out: String,
+        /// Folder holding task1.ron ... task6.ron.
+        #[arg(long, default_value = "scenes")]
+        scenes: String,
+        /// Image width in pixels.
+        #[arg(long, default_value_t = 640)]
+        width: u32,
+        /// Image height in pixels.
+        #[arg(long, default_value_t = 480)]
+        height: u32,
+        /// Where to render.
+        #[arg(long, value_enum, default_value = "auto")]
+        device: DeviceArg,
+        /// Also write the six GLSL files as one zip, as the tick's submission asks.
+        #[arg(long)]
+        zip: bool,
+    },
+}
+
+/// `--view`.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum ViewArg {
+    /// Lit surfaces and sky.
+    Shaded,
+    /// Steps per pixel: black fewest, white most.
+    Steps,
+}
+
+/// `--device`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DeviceArg {
+    /// The GPU if wgpu finds one (hardware or software Vulkan), else the CPU renderer.
+    Auto,
+    /// The GPU, or an error.
+    Gpu,
+    /// The CPU renderer.
+    Cpu,
+}
+
+/// `--target` of `render`.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum RenderTargetArg {
+    /// The WGSL shader.
+    Wgsl,
+    /// The GLSL 4.50 shader, through wgpu's GLSL front end.
+    Glsl450,
 }
 
 /// `--target`.

@@ -1,9 +1,11 @@
-//! The `sdfc` command line: `check`, `compile` and `eval`.
+//! The `sdfc` command line: `check`, `compile`, `eval`, `render` and `tasks`.
 
 mod cli;
 mod diagnostics;
 mod output;
+mod render;
 mod run;
+mod zip;
 
 use std::process::ExitCode;
 

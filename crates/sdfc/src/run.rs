@@ -5,9 +5,13 @@ use std::io::BufRead;
 use glam::Vec3;
 use sdfc_ir::eval::Frame;
 
+use sdfc_render::gpu::ShaderPath;
+use sdfc_render::{Request, View};
+
 use crate::cli::{Cli, Command};
 use crate::diagnostics::Failure;
 use crate::output;
+use crate::render;
 
 /// Loads and lowers a scene file.
 pub fn compile_file(path: &str) -> Result<sdfc_ir::Program, Failure> {
@@ -115,6 +119,92 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
                 }
             }
             output::write(None, &out)
+        }
+        Command::Render {
+            file,
+            output,
+            width,
+            height,
+            camera,
+            camera_position,
+            camera_target,
+            fov,
+            time,
+            view,
+            device,
+            target,
+        } => {
+            if !time.is_finite() {
+                return Err(Failure::Plain(format!(
+                    "--time must be a finite number, found {time}"
+                )));
+            }
+            let program = compile_file(&file)?;
+            let cam = render::camera(
+                &program,
+                camera.as_deref(),
+                camera_position.as_deref(),
+                camera_target.as_deref(),
+                fov,
+            )?;
+            let req = Request {
+                width,
+                height,
+                camera: cam,
+                time,
+                view: render::view(view),
+            };
+            let dev = render::Device::open(device)?;
+            let img = dev.render(&program, &req, render::shader(target))?;
+            sdfc_render::png::write(&img, &output).map_err(|e| Failure::Plain(e.to_string()))?;
+            eprintln!("{}", render::summary(&output, &img));
+            Ok(())
+        }
+        Command::Tasks {
+            out,
+            scenes,
+            width,
+            height,
+            device,
+            zip,
+        } => {
+            std::fs::create_dir_all(&out)
+                .map_err(|e| Failure::Plain(format!("cannot create `{out}`: {e}")))?;
+            let dev = render::Device::open(device)?;
+            let mut glsl_files = vec![];
+            for i in 1..=6 {
+                let scene = format!("{scenes}/task{i}.ron");
+                let program = compile_file(&scene)?;
+                let glsl = sdfc_codegen::generate(
+                    &program,
+                    sdfc_codegen::Target::Glsl330,
+                    sdfc_codegen::Stage::Fragment,
+                )
+                .map_err(|e| Failure::Plain(e.to_string()))?;
+                let glsl_name = format!("fragment_shader - Task{i}.glsl");
+                output::write(Some(&format!("{out}/{glsl_name}")), &glsl)?;
+                let cam = program.cameras[program.screenshot_camera].1;
+                let req = Request {
+                    width,
+                    height,
+                    camera: cam,
+                    time: 0.0,
+                    view: View::Shaded,
+                };
+                let img = dev.render(&program, &req, ShaderPath::Wgsl)?;
+                let png = format!("{out}/Task{i}.png");
+                sdfc_render::png::write(&img, &png).map_err(|e| Failure::Plain(e.to_string()))?;
+                eprintln!("[{i}/6] {}", render::summary(&png, &img));
+                glsl_files.push((glsl_name, glsl.into_bytes()));
+            }
+            if zip {
+                let path = format!("{out}/fragment_shaders.zip");
+                let bytes = crate::zip::archive(&glsl_files);
+                std::fs::write(&path, bytes)
+                    .map_err(|e| Failure::Plain(format!("cannot write `{path}`: {e}")))?;
+                eprintln!("wrote {path}");
+            }
+            Ok(())
         }
     }
 }

@@ -273,3 +273,167 @@ fn eval_prints_distances_and_albedo() {
     assert_eq!(bad.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("<stdin>:1:1"));
 }
+
+#[test]
+fn render_writes_a_png_and_reports_device_and_steps() {
+    for (device, target) in [("cpu", "wgsl"), ("auto", "wgsl"), ("gpu", "glsl450")] {
+        if device == "gpu"
+            && std::env::var("SDFC_ALLOW_NO_GPU").is_ok_and(|v| v == "1")
+            && std::env::var_os("CI").is_none()
+        {
+            continue;
+        }
+        let path = scratch(&format!("t1-{device}.png"), b"");
+        std::fs::remove_file(&path).unwrap();
+        let out = sdfc(
+            &[
+                "render",
+                "scenes/task1.ron",
+                "-o",
+                &path,
+                "--width",
+                "64",
+                "--height",
+                "48",
+                "--device",
+                device,
+                "--target",
+                target,
+            ],
+            None,
+        );
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(0), "{device}: {err}");
+        assert!(err.contains("steps per pixel: mean"), "{err}");
+        assert!(
+            err.contains(if device == "cpu" {
+                "CPU renderer"
+            } else {
+                "vulkan"
+            }) || device == "auto",
+            "{err}"
+        );
+        let bytes = std::fs::read(&path).unwrap();
+        assert_eq!(&bytes[1..4], b"PNG");
+    }
+    let steps = scratch("steps.png", b"");
+    let out = sdfc(
+        &[
+            "render",
+            "scenes/task2.ron",
+            "-o",
+            &steps,
+            "--width",
+            "32",
+            "--height",
+            "24",
+            "--view",
+            "steps",
+            "--camera",
+            "top",
+            "--device",
+            "cpu",
+        ],
+        None,
+    );
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn render_rejects_bad_flags_clearly() {
+    let path = scratch("never.png", b"");
+    std::fs::remove_file(&path).unwrap();
+    for (args, needle) in [
+        (vec!["--camera", "side"], "no camera named `side`"),
+        (vec!["--camera-position", "1,2"], "three finite numbers"),
+        (
+            vec!["--camera-position", "0,0,0", "--camera-target", "0,0,0"],
+            "equals its target",
+        ),
+        (vec!["--fov", "200"], "between 0 and 180"),
+        (vec!["--width", "0"], "not supported"),
+    ] {
+        let mut all = vec!["render", "scenes/task1.ron", "-o", &path, "--device", "cpu"];
+        all.extend(args.iter());
+        let out = sdfc(&all, None);
+        assert_eq!(out.status.code(), Some(1), "{args:?}");
+        assert!(
+            String::from_utf8_lossy(&out.stderr).contains(needle),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(
+            !std::path::Path::new(&path).exists(),
+            "{args:?} left a file behind"
+        );
+    }
+    let out = sdfc(
+        &[
+            "render",
+            "scenes/task1.ron",
+            "-o",
+            "/nonexistent-dir/x.png",
+            "--width",
+            "8",
+            "--height",
+            "8",
+            "--device",
+            "cpu",
+        ],
+        None,
+    );
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("/nonexistent-dir/x.png"));
+}
+
+#[test]
+fn tasks_writes_six_pngs_six_glsl_files_and_the_zip() {
+    let dir = std::env::temp_dir().join(format!("sdfc-tasks-{}", std::process::id()));
+    let dir = dir.to_string_lossy().into_owned();
+    let out = sdfc(
+        &[
+            "tasks", "--out", &dir, "--width", "48", "--height", "36", "--zip",
+        ],
+        None,
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{err}");
+    for i in 1..=6 {
+        assert!(err.contains(&format!("[{i}/6]")), "{err}");
+        assert!(
+            std::fs::read(format!("{dir}/Task{i}.png"))
+                .unwrap()
+                .starts_with(b"\x89PNG")
+        );
+        let glsl =
+            std::fs::read_to_string(format!("{dir}/fragment_shader - Task{i}.glsl")).unwrap();
+        let compiled = sdfc(
+            &[
+                "compile",
+                &format!("scenes/task{i}.ron"),
+                "--target",
+                "glsl330",
+            ],
+            None,
+        );
+        assert_eq!(
+            glsl.as_bytes(),
+            compiled.stdout.as_slice(),
+            "task {i}: the GLSL file is not `sdfc compile --target glsl330`"
+        );
+    }
+    let zip = std::fs::read(format!("{dir}/fragment_shaders.zip")).unwrap();
+    assert!(zip.starts_with(b"PK\x03\x04"));
+    assert_eq!(
+        zip.windows(22)
+            .filter(|w| w.starts_with(b"fragment_shader - Task"))
+            .count(),
+        12,
+        "six local and six central entries"
+    );
+}
