@@ -2,6 +2,7 @@
 //! items a scene uses are emitted.
 
 use std::collections::BTreeSet;
+use std::sync::OnceLock;
 
 use crate::print::Lang;
 
@@ -28,14 +29,21 @@ pub struct Item {
     pub text: String,
     /// Where it goes.
     pub phase: Phase,
+    /// The identifiers its text mentions.
+    pub uses: BTreeSet<String>,
 }
 
-/// All items of one language's prelude, in file order.
-pub fn items(lang: Lang) -> Vec<Item> {
-    let src = match lang {
-        Lang::Wgsl => WGSL,
-        Lang::Glsl => GLSL,
-    };
+/// All items of one language's prelude, in file order (split once, then cached).
+pub fn items(lang: Lang) -> &'static [Item] {
+    static WGSL_ITEMS: OnceLock<Vec<Item>> = OnceLock::new();
+    static GLSL_ITEMS: OnceLock<Vec<Item>> = OnceLock::new();
+    match lang {
+        Lang::Wgsl => WGSL_ITEMS.get_or_init(|| split(WGSL)),
+        Lang::Glsl => GLSL_ITEMS.get_or_init(|| split(GLSL)),
+    }
+}
+
+fn split(src: &str) -> Vec<Item> {
     let mut out: Vec<Item> = vec![];
     let mut phase = Phase::Early;
     for line in src.lines() {
@@ -49,12 +57,14 @@ pub fn items(lang: Lang) -> Vec<Item> {
                 name: String::new(),
                 text: String::new(),
                 phase,
+                uses: BTreeSet::new(),
             });
         } else if let Some(name) = line.strip_prefix("// @item ") {
             out.push(Item {
                 name: name.trim().to_string(),
                 text: String::new(),
                 phase,
+                uses: BTreeSet::new(),
             });
         } else if let Some(item) = out.last_mut().filter(|i| !i.name.is_empty()) {
             item.text.push_str(line);
@@ -64,6 +74,7 @@ pub fn items(lang: Lang) -> Vec<Item> {
     out.retain(|i| !i.name.is_empty());
     for i in &mut out {
         i.text = i.text.trim_end().to_string() + "\n";
+        i.uses = identifiers(&i.text).into_iter().map(String::from).collect();
     }
     out
 }
@@ -76,21 +87,21 @@ pub fn identifiers(code: &str) -> BTreeSet<&str> {
 }
 
 /// The items `code` needs, directly or through other items, in prelude order.
-pub fn needed(lang: Lang, code: &str) -> Vec<Item> {
+pub fn needed(lang: Lang, code: &str) -> Vec<&'static Item> {
     let all = items(lang);
     let mut want: BTreeSet<String> = identifiers(code).into_iter().map(String::from).collect();
     loop {
         let before = want.len();
-        for item in &all {
+        for item in all {
             if want.contains(&item.name) {
-                want.extend(identifiers(&item.text).into_iter().map(String::from));
+                want.extend(item.uses.iter().cloned());
             }
         }
         if want.len() == before {
             break;
         }
     }
-    all.into_iter().filter(|i| want.contains(&i.name)).collect()
+    all.iter().filter(|i| want.contains(&i.name)).collect()
 }
 
 #[cfg(test)]
@@ -100,12 +111,12 @@ mod tests {
     #[test]
     fn both_preludes_define_the_same_items_in_the_same_order() {
         let w: Vec<(String, Phase)> = items(Lang::Wgsl)
-            .into_iter()
-            .map(|i| (i.name, i.phase))
+            .iter()
+            .map(|i| (i.name.clone(), i.phase))
             .collect();
         let g: Vec<(String, Phase)> = items(Lang::Glsl)
-            .into_iter()
-            .map(|i| (i.name, i.phase))
+            .iter()
+            .map(|i| (i.name.clone(), i.phase))
             .collect();
         assert_eq!(w, g);
         assert!(w.len() > 20);
@@ -115,7 +126,7 @@ mod tests {
     fn needed_items_follow_dependencies() {
         let names: Vec<String> = needed(Lang::Wgsl, "sd_round_box(p, h, r)")
             .into_iter()
-            .map(|i| i.name)
+            .map(|i| i.name.clone())
             .collect();
         assert_eq!(names, vec!["sd_box", "sd_round_box"]);
     }

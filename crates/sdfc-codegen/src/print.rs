@@ -13,6 +13,21 @@ pub enum Lang {
     Glsl,
 }
 
+/// Text from the user (a scene name, a file path) made safe for a one-line comment in every
+/// dialect: printable ASCII only, so no newline can end the comment and no driver that rejects
+/// non-ASCII source sees any.
+pub fn comment_text(s: &str) -> String {
+    s.chars()
+        .map(|c| {
+            if c == ' ' || c.is_ascii_graphic() {
+                c
+            } else {
+                '?'
+            }
+        })
+        .collect()
+}
+
 /// Formats a float so it reads back as the same f32 and is a float literal in both languages.
 pub fn float(v: f32) -> String {
     let v = if v == 0.0 { 0.0 } else { v };
@@ -182,6 +197,12 @@ pub fn function(lang: Lang, f: &Function) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn comment_text_cannot_break_out_of_a_comment() {
+        assert_eq!(comment_text("Task 6:\nrings"), "Task 6:?rings");
+        assert_eq!(comment_text("Tâche\u{2028}1"), "T?che?1");
+    }
 
     #[test]
     fn floats_read_back_exactly() {

@@ -621,7 +621,10 @@ impl Gen<'_> {
         let mut doc = vec![format!(
             "Definition \"{}\"{}.",
             d.name,
-            line.map_or(String::new(), |l| format!(" ({}:{l})", self.p.source_path))
+            line.map_or(String::new(), |l| format!(
+                " ({}:{l})",
+                crate::print::comment_text(&self.p.source_path)
+            ))
         )];
         doc.extend(self.contains_correction(d.node));
         Function {
@@ -660,7 +663,7 @@ impl Gen<'_> {
         b.stmts.push(St::Return(value));
         let mut doc = vec![format!(
             "The whole scene's distance bound: {}.",
-            self.p.name
+            crate::print::comment_text(&self.p.name)
         )];
         doc.extend(self.contains_correction(self.p.root));
         Function {

@@ -87,6 +87,35 @@ pub enum Command {
         #[arg(long, value_enum, default_value = "wgsl")]
         target: RenderTargetArg,
     },
+    /// Open a live preview window that re-renders when the scene file is saved.
+    Preview {
+        /// The scene file.
+        file: String,
+        /// Window width in pixels.
+        #[arg(long, default_value_t = 960)]
+        width: u32,
+        /// Window height in pixels.
+        #[arg(long, default_value_t = 720)]
+        height: u32,
+    },
+    /// Measure frame time and steps per pixel; prints one JSON object per scene.
+    Bench {
+        /// Scene files.
+        #[arg(required = true)]
+        files: Vec<String>,
+        /// Image width in pixels.
+        #[arg(long, default_value_t = 1920)]
+        width: u32,
+        /// Image height in pixels.
+        #[arg(long, default_value_t = 1080)]
+        height: u32,
+        /// Timed frames per scene (the median is reported).
+        #[arg(long, default_value_t = 30)]
+        frames: usize,
+        /// Where to render (`auto` means the GPU, or an error).
+        #[arg(long, value_enum, default_value = "gpu")]
+        device: DeviceArg,
+    },
     /// Render the tick's six tasks: TaskN.png and "fragment_shader - TaskN.glsl" (GLSL 3.30).
     Tasks {
         /// Output folder.

@@ -1,5 +1,6 @@
-//! The `sdfc` command line: `check`, `compile`, `eval`, `render` and `tasks`.
+//! The `sdfc` command line: `check`, `compile`, `eval`, `render`, `tasks`, `bench` and `preview`.
 
+mod bench;
 mod cli;
 mod diagnostics;
 mod output;
@@ -17,16 +18,24 @@ const STACK_BYTES: usize = 256 << 20;
 
 fn main() -> ExitCode {
     let args = cli::Cli::parse();
-    let worker = std::thread::Builder::new()
-        .stack_size(STACK_BYTES)
-        .spawn(move || run::run(args));
-    match worker.map(|h| h.join()) {
-        Ok(Ok(Ok(()))) => ExitCode::SUCCESS,
-        Ok(Ok(Err(failure))) => {
+    let outcome = if matches!(args.command, cli::Command::Preview { .. }) {
+        // Window systems want their event loop on the main thread; the preview compiles scenes
+        // on its own large-stack worker.
+        Some(run::run(args))
+    } else {
+        std::thread::Builder::new()
+            .stack_size(STACK_BYTES)
+            .spawn(move || run::run(args))
+            .ok()
+            .and_then(|h| h.join().ok())
+    };
+    match outcome {
+        Some(Ok(())) => ExitCode::SUCCESS,
+        Some(Err(failure)) => {
             failure.report();
             ExitCode::from(1)
         }
-        _ => {
+        None => {
             eprintln!(
                 "error: internal compiler error (the worker thread stopped); please report this with the scene file"
             );

@@ -27,21 +27,24 @@ pub fn compile_file(path: &str) -> Result<sdfc_ir::Program, Failure> {
 pub fn run(cli: Cli) -> Result<(), Failure> {
     match cli.command {
         Command::Check { files } => {
-            let mut first = None;
+            // Report every broken file, fail at the end.
+            let mut broken = 0;
+            let mut last = None;
             for f in &files {
                 if let Err(e) = compile_file(f) {
-                    // Report every broken file, fail at the end.
-                    e.report();
-                    first.get_or_insert(());
+                    broken += 1;
+                    if let Some(previous) = last.replace(e) {
+                        previous.report();
+                    }
                 }
             }
-            match first {
-                Some(()) => Err(Failure::Plain(format!(
-                    "{} of {} scene file(s) have errors",
-                    count_failures(&files),
-                    files.len()
-                ))),
+            match last {
                 None => Ok(()),
+                Some(e) if files.len() == 1 => Err(e),
+                Some(e) => {
+                    e.report();
+                    Err(Failure::Plain(format!("{broken} of {} scene files have errors", files.len())))
+                }
             }
         }
         Command::Compile {
@@ -160,6 +163,19 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             eprintln!("{}", render::summary(&output, &img));
             Ok(())
         }
+        Command::Bench { files, width, height, frames, device } => {
+            for file in &files {
+                let program = compile_file(file)?;
+                let req = Request { width, height, camera: program.cameras[program.screenshot_camera].1, time: 0.0, view: View::Shaded };
+                let m = crate::bench::measure(file, &program, &req, frames, device)?;
+                output::write(None, &format!("{}\n", m.json()))?;
+            }
+            Ok(())
+        }
+        #[cfg(feature = "preview")]
+        Command::Preview { file, width, height } => sdfc_preview::run(&file, width, height).map_err(|e| Failure::Plain(e.to_string())),
+        #[cfg(not(feature = "preview"))]
+        Command::Preview { .. } => Err(Failure::Plain("this sdfc was built without the `preview` feature; rebuild with default features, or use `sdfc render`".into())),
         Command::Tasks {
             out,
             scenes,
@@ -207,8 +223,4 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             Ok(())
         }
     }
-}
-
-fn count_failures(files: &[String]) -> usize {
-    files.iter().filter(|f| compile_file(f).is_err()).count()
 }
