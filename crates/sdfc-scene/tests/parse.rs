@@ -35,6 +35,27 @@ fn every_committed_scene_parses() {
 }
 
 #[test]
+fn committed_scenes_are_plain_ron_that_the_ron_crate_reads_too() {
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes");
+    for dir in [root.to_string(), format!("{root}/appendix")] {
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|e| e == "ron") {
+                let text = std::fs::read_to_string(&path).unwrap();
+                let value: Result<ron::Value, _> = ron::from_str(&text);
+                assert!(
+                    value.is_ok(),
+                    "{}: the ron crate rejects it: {:?}",
+                    path.display(),
+                    value.err()
+                );
+                assert!(sdfc_scene::syntax::parse(&text).is_ok());
+            }
+        }
+    }
+}
+
+#[test]
 fn minimal_scene_uses_documented_defaults() {
     let s = parse_str("Scene(root: Sphere(radius: 1))").unwrap();
     assert_eq!(s.render.max_steps.value, 800);

@@ -20,14 +20,12 @@ pub fn rule(_pool: &mut ExprPool, graph: &Graph, node: Node) -> Rewrite {
 
 fn flat(graph: &Graph, children: Vec<N>, same: impl Fn(&Node) -> bool) -> Vec<N> {
     let mut out = Vec::with_capacity(children.len());
+    let mut seen = std::collections::HashSet::with_capacity(children.len());
     for c in children {
         let node = graph.node(c);
-        if same(node) {
-            out.extend(node.children());
-        } else if !out.contains(&c) {
-            // min(a, a) = a: a repeated child is dropped.
-            out.push(c);
-        }
+        let inner = if same(node) { node.children() } else { vec![c] };
+        // min(a, a) = a: a repeated child is dropped (a set keeps this linear for huge unions).
+        out.extend(inner.into_iter().filter(|&n| seen.insert(n)));
     }
     out
 }

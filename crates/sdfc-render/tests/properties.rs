@@ -1,0 +1,173 @@
+//! Properties of random valid scenes (proptest): they compile; every target passes naga; the
+//! CPU evaluator is finite and a valid distance bound; folding changes nothing; and the GPU
+//! (lavapipe in CI) renders them like the CPU renderer.
+
+use glam::Vec3;
+use proptest::prelude::*;
+use sdfc_codegen::{Stage, Target};
+use sdfc_ir::eval::Frame;
+use sdfc_ir::{Options, Program};
+use sdfc_render::compare::compare;
+use sdfc_render::gpu::{Gpu, ShaderPath};
+use sdfc_render::{Request, View, cpu};
+
+/// A small positive number, as scene text.
+fn pos() -> impl Strategy<Value = f32> {
+    (2u32..40).prop_map(|v| v as f32 * 0.1)
+}
+
+fn num() -> impl Strategy<Value = f32> {
+    (-30i32..30).prop_map(|v| v as f32 * 0.2)
+}
+
+fn axis() -> impl Strategy<Value = &'static str> {
+    prop_oneof![Just("X"), Just("Y"), Just("Z")]
+}
+
+fn leaf() -> impl Strategy<Value = String> {
+    prop_oneof![
+        pos().prop_map(|r| format!("Sphere(radius: {r})")),
+        (pos(), pos(), pos()).prop_map(|(x, y, z)| format!("Box(half_size: ({x}, {y}, {z}))")),
+        pos().prop_map(|h| format!("CheapBox(half_size: {h})")),
+        pos().prop_map(|h| format!("RoundBox(half_size: {h}, radius: {})", h * 0.3)),
+        (pos(), pos(), axis()).prop_map(|(a, b, ax)| format!(
+            "Torus(major: {}, minor: {}, axis: {ax})",
+            a + 1.0,
+            b * 0.3
+        )),
+        (pos(), pos(), axis())
+            .prop_map(|(r, h, ax)| format!("Cylinder(radius: {r}, half_height: {h}, axis: {ax})")),
+        (pos(), pos()).prop_map(|(r, h)| format!("Capsule(radius: {r}, half_height: {h})")),
+        (pos(), pos(), pos()).prop_map(|(x, y, z)| format!("Ellipsoid(radii: ({x}, {y}, {z}))")),
+    ]
+}
+
+fn scene_node() -> impl Strategy<Value = String> {
+    leaf().prop_recursive(4, 24, 2, |inner| {
+        prop_oneof![
+            (num(), num(), num(), inner.clone())
+                .prop_map(|(x, y, z, c)| format!("Translate(by: ({x}, {y}, {z}), child: {c})")),
+            (num(), num(), inner.clone()).prop_map(|(a, d, c)| format!(
+                "Rotate(axis: ({a}, 1, 0.5), degrees: {}, child: {c})",
+                d * 30.0
+            )),
+            (pos(), inner.clone()).prop_map(|(s, c)| format!("Scale(by: {s}, child: {c})")),
+            (pos(), pos(), inner.clone())
+                .prop_map(|(a, b, c)| format!("Scale(by: ({a}, {b}, 1), child: {c})")),
+            (inner.clone(), inner.clone()).prop_map(|(a, b)| format!("Union([{a}, {b}])")),
+            (inner.clone(), inner.clone()).prop_map(|(a, b)| format!("Intersection([{a}, {b}])")),
+            (inner.clone(), inner.clone()).prop_map(|(a, b)| format!("Difference([{a}, {b}])")),
+            (pos(), inner.clone(), inner.clone())
+                .prop_map(|(k, a, b)| format!("SmoothUnion(k: {}, children: [{a}, {b}])", k * 0.5)),
+            (pos(), inner.clone(), inner.clone()).prop_map(|(k, a, b)| format!(
+                "SmoothIntersection(k: {}, children: [{a}, {b}])",
+                k * 0.5
+            )),
+            (pos(), inner.clone())
+                .prop_map(|(r, c)| format!("Round(radius: {}, child: {c})", r * 0.2)),
+            (pos(), inner.clone())
+                .prop_map(|(t, c)| format!("Onion(thickness: {}, child: {c})", t * 0.1)),
+            (axis(), num(), inner.clone()).prop_map(|(ax, r, c)| format!(
+                "Twist(axis: {ax}, rate: {}, child: {c})",
+                r * 20.0
+            )),
+            (num(), inner.clone())
+                .prop_map(|(r, c)| format!("Bend(rate: {}, child: {c})", r * 5.0)),
+            (axis(), inner.clone()).prop_map(|(ax, c)| format!("Mirror(axes: [{ax}], child: {c})")),
+            (inner.clone(), Just(()))
+                .prop_map(|(c, _)| format!("Material(name: \"red\", child: {c})")),
+        ]
+    })
+}
+
+fn scene_text(root: &str) -> String {
+    format!(
+        "Scene(root: Union([{root}, Material(name: \"floor\", child: Plane(offset: -6))]), materials: {{\"red\": (color: (1, 0.2, 0.2), specular: 1, shininess: 64), \"floor\": (texture: Checker(size: 2))}}, lights: [Point(position: (8, 12, 10), shadow: Soft(k: 8))])"
+    )
+}
+
+/// The scene compiled, or None when the compiler rejects it with a diagnostic.
+fn compile(src: &str, optimize: bool) -> Option<Program> {
+    let scene = sdfc_scene::parse_str(src)
+        .unwrap_or_else(|e| panic!("generated scene does not parse: {e:?}\n{src}"));
+    sdfc_ir::lower(&scene, "random.ron", src, "random", Options { optimize }).ok()
+}
+
+fn point() -> impl Strategy<Value = Vec3> {
+    (-6.0f32..6.0, -6.0f32..6.0, -6.0f32..6.0).prop_map(|(x, y, z)| Vec3::new(x, y, z))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn random_scenes_compile_validate_and_bound_distances(root in scene_node(), pts in proptest::collection::vec(point(), 8)) {
+        let src = scene_text(&root);
+        let Some(p) = compile(&src, true) else { return Ok(()) };
+        for target in Target::ALL {
+            if let Err(e) = sdfc_codegen::generate(&p, target, Stage::Fragment) {
+                panic!("{}: {e}\n{src}", target.name());
+            }
+        }
+        let plain = compile(&src, false).expect("the unoptimised scene compiles too");
+        let (f, g) = (Frame::new(&p, 0.3), Frame::new(&plain, 0.3));
+        for w in pts.windows(2) {
+            let (a, b) = (f.distance(w[0]), f.distance(w[1]));
+            prop_assert!(a.is_finite() && b.is_finite(), "{src}");
+            prop_assert!((a - b).abs() <= (w[0] - w[1]).length() * 1.001 + 1e-3, "Lipschitz: {src}");
+            let u = g.distance(w[0]);
+            prop_assert!((a - u).abs() <= 1e-3 * (1.0 + a.abs()), "folding changed {a} to {u}: {src}");
+        }
+    }
+}
+
+#[test]
+fn random_scenes_render_alike_on_gpu_and_cpu() {
+    let gpu = match Gpu::new() {
+        Ok(g) => g,
+        Err(e) => {
+            let allowed = std::env::var("SDFC_ALLOW_NO_GPU").is_ok_and(|v| v == "1")
+                && std::env::var_os("CI").is_none();
+            assert!(
+                allowed,
+                "{e}: this test needs a GPU adapter (install mesa-vulkan-drivers)"
+            );
+            return;
+        }
+    };
+    let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig {
+        cases: 16,
+        ..ProptestConfig::default()
+    });
+    runner
+        .run(&scene_node(), |root| {
+            let src = scene_text(&root);
+            let Some(p) = compile(&src, true) else {
+                return Ok(());
+            };
+            let camera = sdfc_ir::Camera {
+                position: [9.0, 7.0, 12.0],
+                target: [0.0, 0.0, 0.0],
+                fov_y: 50f32.to_radians(),
+            };
+            for view in [View::Shaded, View::Steps] {
+                let req = Request {
+                    width: 48,
+                    height: 36,
+                    camera,
+                    time: 0.0,
+                    view,
+                };
+                let a = gpu
+                    .prepare(&p, ShaderPath::Wgsl)
+                    .unwrap()
+                    .render(&req)
+                    .unwrap();
+                let b = cpu::render(&p, &req);
+                let d = compare(&a.rgba, &b.rgba);
+                prop_assert!(d.within_tolerance(), "{view:?} {d:?}: {src}");
+            }
+            Ok(())
+        })
+        .unwrap();
+}
