@@ -15,17 +15,6 @@ use crate::PreviewError;
 /// How long a screenshot may wait for the GPU before it is given up.
 const READBACK_TIMEOUT: Duration = Duration::from_secs(30);
 
-/// Vulkan's window-system layers probe Wayland at start-up and print an error when
-/// `XDG_RUNTIME_DIR` is unset (as under a bare Xvfb); point it at the temporary directory so
-/// the user sees only sdfc's own messages.
-pub fn quiet_wsi_probe() {
-    if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
-        // SAFETY: called at the start of `run`, before the preview starts any thread; the
-        // CLI's main thread only waits for the thread that runs us.
-        unsafe { std::env::set_var("XDG_RUNTIME_DIR", std::env::temp_dir()) };
-    }
-}
-
 /// Builds render pipelines for generated WGSL; cheap to clone and usable from any thread.
 #[derive(Debug, Clone)]
 pub struct Factory {

@@ -51,7 +51,6 @@ pub enum PreviewError {
 pub fn run(path: &str, width: u32, height: u32) -> Result<(), PreviewError> {
     // Fail before touching the window system: winit would otherwise report a bare OS error.
     display::check()?;
-    gfx::quiet_wsi_probe();
     if width == 0 || height == 0 {
         return Err(PreviewError::Window(format!(
             "the window size {width}x{height} is empty"

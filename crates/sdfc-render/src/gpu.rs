@@ -31,7 +31,6 @@ const STEPS: wgpu::TextureFormat = wgpu::TextureFormat::R32Float;
 impl Gpu {
     /// Opens the best adapter wgpu finds (hardware first, then software such as lavapipe).
     pub fn new() -> Result<Gpu, RenderError> {
-        quiet_wsi_probe();
         let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
             backends: wgpu::Backends::from_env().unwrap_or(wgpu::Backends::PRIMARY),
             ..wgpu::InstanceDescriptor::new_without_display_handle()
@@ -219,12 +218,13 @@ impl Gpu {
 }
 
 /// Vulkan's window-system layers probe Wayland at start-up and print an error when
-/// `XDG_RUNTIME_DIR` is unset, though headless rendering never needs it; point it at the
-/// temporary directory so the user sees only sdfc's own messages.
-fn quiet_wsi_probe() {
+/// `XDG_RUNTIME_DIR` is unset (headless, or under a bare Xvfb), though sdfc never needs it;
+/// point it at the temporary directory so the user sees only sdfc's own messages. Programs
+/// call it first thing in `main`, while they have one thread.
+pub fn quiet_wsi_probe() {
     if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
-        // SAFETY: called before wgpu starts any thread, while the caller's thread is the only
-        // one reading the environment.
+        // SAFETY: called at the start of `main`, before any other thread exists, so nothing
+        // reads the environment concurrently.
         unsafe { std::env::set_var("XDG_RUNTIME_DIR", std::env::temp_dir()) };
     }
 }

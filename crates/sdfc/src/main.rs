@@ -17,6 +17,7 @@ use clap::Parser;
 const STACK_BYTES: usize = 256 << 20;
 
 fn main() -> ExitCode {
+    sdfc_render::gpu::quiet_wsi_probe();
     let args = cli::Cli::parse();
     let outcome = if matches!(args.command, cli::Command::Preview { .. }) {
         // Window systems want their event loop on the main thread; the preview compiles scenes
