@@ -150,7 +150,7 @@ impl<'a> Bounds<'a> {
             Node::Capsule { r, h, axis } => Self::along(axis, self.hi(h) + self.hi(r), self.hi(r)),
             Node::Transform { m, t, child } => {
                 let c = self.of(child);
-                if !c.is_finite() && m.iter().zip(IDENTITY).all(|(&e, i)| pool.is(e, i)) {
+                if !c.is_finite() && m.iter().zip(IDENTITY).all(|(&e, i)| pool.known_is(e, i)) {
                     // Translation of an unbounded child: shift the finite sides only.
                     let t = t.map(|e| pool.range(e));
                     return Aabb {
@@ -162,11 +162,8 @@ impl<'a> Bounds<'a> {
                     return Aabb::infinite();
                 }
                 // The child sees q = m p + t, so p = mᵀ (q - t).
-                let consts: Option<Vec<f32>> = m
-                    .iter()
-                    .chain(t.iter())
-                    .map(|&e| pool.constant(e))
-                    .collect();
+                let consts: Option<Vec<f32>> =
+                    m.iter().chain(t.iter()).map(|&e| pool.known(e)).collect();
                 match consts {
                     Some(v) => {
                         let mut out = Aabb {
@@ -244,7 +241,7 @@ impl<'a> Bounds<'a> {
             Node::Repeat { period, child } => {
                 let mut c = self.of(child);
                 for (i, &p) in period.iter().enumerate() {
-                    if !pool.is(p, 0.0) {
+                    if !pool.known_is(p, 0.0) {
                         c.lo[i] = -INF;
                         c.hi[i] = INF;
                     }
@@ -276,6 +273,15 @@ impl<'a> Bounds<'a> {
                 }
                 out
             }
+            // A warp that is the identity (folding removes it) bounds like its child, so an
+            // unfolded program is corrected exactly like its folded twin.
+            Node::Twist {
+                rate, curve, child, ..
+            } if pool.known_is(rate, 0.0) && pool.known_is(curve, 0.0) => self.of(child),
+            Node::Taper {
+                base, rate, child, ..
+            } if pool.known_is(base, 1.0) && pool.known_is(rate, 0.0) => self.of(child),
+            Node::Bend { rate, child } if pool.known_is(rate, 0.0) => self.of(child),
             Node::Twist { axis, child, .. } => {
                 let c = self.of(child);
                 let a = axis as usize;

@@ -92,6 +92,18 @@ impl ExprPool {
         self.constant(e) == Some(v)
     }
 
+    /// The value of `e` if it never changes, folded or not: analyses (bounds, Lipschitz) use
+    /// this so an unfolded program is analysed exactly like its folded twin.
+    pub fn known(&self, e: E) -> Option<f32> {
+        let r = self.range(e);
+        (r.lo == r.hi).then_some(r.lo)
+    }
+
+    /// Whether `e` always equals `v`, folded or not.
+    pub fn known_is(&self, e: E, v: f32) -> bool {
+        self.known(e) == Some(v)
+    }
+
     /// `-a`.
     pub fn neg(&mut self, a: E) -> E {
         if self.fold {

@@ -514,7 +514,7 @@ impl Lowerer<'_> {
         for i in 0..3 {
             let repeated = match count {
                 Some(c) => c[i] > 1,
-                None => !self.pool.is(period[i], 0.0),
+                None => !self.pool.known_is(period[i], 0.0),
             };
             if !repeated {
                 continue;
