@@ -444,11 +444,23 @@ fn oversized_and_huge_inputs_get_a_limit_or_a_result_never_a_crash() {
     let big = scratch("big.ron", &vec![b' '; 17 << 20]);
     let out = sdfc(&["check", &big], None);
     assert_eq!(out.status.code(), Some(1));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("limited to"), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("limited to"),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     // A union of a million references compiles (duplicates fold to one child).
     let refs = vec!["Ref(\"s\")"; 1_000_000].join(",");
-    let huge = scratch("huge.ron", format!("Scene(defs: {{\"s\": Sphere(radius: 1)}}, root: Union([{refs}]))").as_bytes());
+    let huge = scratch(
+        "huge.ron",
+        format!("Scene(defs: {{\"s\": Sphere(radius: 1)}}, root: Union([{refs}]))").as_bytes(),
+    );
     let out = sdfc(&["eval", &huge, "3", "0", "0"], None);
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert_eq!(String::from_utf8_lossy(&out.stdout).trim(), "2");
 }
