@@ -866,7 +866,7 @@ impl Gen<'_> {
                         name: format!("to_light{i}"),
                         ty: Ty::Vec3,
                         value: Ex::bin(BinOp::Sub, c(*position), Ex::var("p")),
-                        comment: Some(format!("point light {i}")),
+                        comment: None,
                     });
                     (None, None, None, "point")
                 }
@@ -880,7 +880,7 @@ impl Gen<'_> {
                         name: format!("to_light{i}"),
                         ty: Ty::Vec3,
                         value: Ex::bin(BinOp::Sub, c(*position), Ex::var("p")),
-                        comment: Some(format!("spot light {i}")),
+                        comment: None,
                     });
                     (
                         None,
@@ -896,7 +896,6 @@ impl Gen<'_> {
                     "directional",
                 ),
             };
-            let _ = what;
             let (l, maxt) = match (dir, maxt) {
                 (Some(d), Some(m)) => (d, m),
                 _ => {
@@ -958,7 +957,7 @@ impl Gen<'_> {
                 name: format!("c{i}"),
                 ty: Ty::Vec3,
                 value: term,
-                comment: None,
+                comment: Some(format!("{what} light {i}")),
             });
             terms.push(Ex::var(format!("c{i}")));
         }

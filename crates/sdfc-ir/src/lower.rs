@@ -35,7 +35,6 @@ pub fn lower(
 ) -> Result<Program, Diagnostic> {
     let mut l = Lowerer {
         scene,
-        source,
         pool: ExprPool::new(options.optimize),
         graph: Graph::default(),
         optimize: options.optimize,
@@ -55,7 +54,6 @@ pub fn lower(
 
 struct Lowerer<'a> {
     scene: &'a Scene,
-    source: &'a str,
     pool: ExprPool,
     graph: Graph,
     optimize: bool,
@@ -728,7 +726,6 @@ impl Lowerer<'_> {
             epsilon: self.constant(&s.render.epsilon, "epsilon")?,
             max_distance: self.constant(&s.render.max_distance, "max_distance")?,
         };
-        let _ = self.source;
         Ok(Program {
             name: name.to_string(),
             source_path: path.to_string(),

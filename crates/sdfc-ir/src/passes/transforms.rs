@@ -74,7 +74,6 @@ pub fn mat_vec(pool: &mut ExprPool, m: &[E; 9], v: &[E; 3]) -> [E; 3] {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::node::N;
 
     #[test]
     fn merges_chained_translations() {
@@ -107,6 +106,5 @@ mod tests {
             }
             _ => panic!("expected one merged transform"),
         }
-        let _ = N(0);
     }
 }
