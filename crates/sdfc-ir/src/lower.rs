@@ -615,25 +615,12 @@ impl Lowerer<'_> {
             .get("default")
             .cloned()
             .unwrap_or_default();
-        self.materials.push((
-            "default".into(),
-            Material {
-                name: "default".into(),
-                color: [1.0; 3],
-                ambient: 0.0,
-                diffuse: 0.0,
-                specular: 0.0,
-                shininess: 1.0,
-                texture: None,
-            },
-        ));
         let mut all = vec![("default".to_string(), default)];
         for (k, m) in &self.scene.materials.0 {
             if k.value != "default" {
                 all.push((k.value.clone(), m.clone()));
             }
         }
-        self.materials.clear();
         for (name, m) in all {
             let texture = match &m.texture {
                 None => None,
