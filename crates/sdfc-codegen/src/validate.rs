@@ -17,15 +17,20 @@ fn validator() -> Validator {
     Validator::new(ValidationFlags::all(), Capabilities::all())
 }
 
-/// Parses and validates a WGSL module.
+/// Parses and validates a generated WGSL module.
 pub fn wgsl(source: &str) -> Result<naga::Module, ValidationError> {
+    wgsl_at(source, "generated.wgsl")
+}
+
+/// Parses and validates a WGSL module read from `path` (named in the messages).
+pub fn wgsl_at(source: &str, path: &str) -> Result<naga::Module, ValidationError> {
     let module = naga::front::wgsl::parse_str(source).map_err(|e| ValidationError {
         language: "WGSL",
-        details: e.emit_to_string_with_path(source, "generated.wgsl"),
+        details: e.emit_to_string_with_path(source, path),
     })?;
     validator().validate(&module).map_err(|e| ValidationError {
         language: "WGSL",
-        details: e.emit_to_string_with_path(source, "generated.wgsl"),
+        details: e.emit_to_string_with_path(source, path),
     })?;
     Ok(module)
 }

@@ -26,7 +26,8 @@ pub struct Gpu {
 }
 
 const COLOR: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
-const STEPS: wgpu::TextureFormat = wgpu::TextureFormat::R32Float;
+/// Primary-ray steps in red, shadow-ray steps in green.
+const STEPS: wgpu::TextureFormat = wgpu::TextureFormat::Rg32Float;
 
 impl Gpu {
     /// Opens the best adapter wgpu finds (hardware first, then software such as lavapipe).
@@ -42,9 +43,11 @@ impl Gpu {
             ..Default::default()
         }))
         .map_err(|e| RenderError::NoAdapter(e.to_string()))?;
+        // GPU timestamps time the draw itself, where the adapter has them.
+        let features = adapter.features() & wgpu::Features::TIMESTAMP_QUERY;
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("sdfc"),
-            required_features: wgpu::Features::empty(),
+            required_features: features,
             required_limits: wgpu::Limits::default().using_resolution(adapter.limits()),
             experimental_features: wgpu::ExperimentalFeatures::disabled(),
             memory_hints: wgpu::MemoryHints::Performance,
@@ -70,6 +73,13 @@ impl Gpu {
             wgpu::DeviceType::Other => "",
         };
         format!("{}: {}{kind}", self.info.backend, self.info.name)
+    }
+
+    /// Whether frames can be timed with GPU timestamp queries.
+    pub fn has_timestamps(&self) -> bool {
+        self.device
+            .features()
+            .contains(wgpu::Features::TIMESTAMP_QUERY)
     }
 
     /// Whether the adapter is a software rasteriser.
@@ -101,10 +111,24 @@ impl Gpu {
         program: &Program,
         path: ShaderPath,
     ) -> Result<Prepared<'_>, RenderError> {
+        let mut prepared = self.prepare_generated(program, path)?;
+        prepared.shadows = crate::casts_shadows(program);
+        Ok(prepared)
+    }
+
+    fn prepare_generated(
+        &self,
+        program: &Program,
+        path: ShaderPath,
+    ) -> Result<Prepared<'_>, RenderError> {
         let wgsl = sdfc_codegen::generate_with_steps(program)?;
         let wgsl_module = self.module("sdfc wgsl", wgpu::ShaderSource::Wgsl(Cow::Owned(wgsl)))?;
-        let (color_vs, color_fs, vs_entry, fs_entry) = match path {
-            ShaderPath::Wgsl => (None, None, "vs_main", "fs_main"),
+        match path {
+            ShaderPath::Wgsl => self.pipelines(
+                (&wgsl_module, "vs_main"),
+                (&wgsl_module, "fs_main"),
+                Some(&wgsl_module),
+            ),
             ShaderPath::Glsl450 => {
                 let frag = sdfc_codegen::generate(program, Target::Glsl450, Stage::Fragment)?;
                 let vert = sdfc_codegen::generate(program, Target::Glsl450, Stage::Vertex)?;
@@ -124,9 +148,44 @@ impl Gpu {
                         defines: &[],
                     },
                 )?;
-                (Some(vs), Some(fs), "main", "main")
+                self.pipelines((&vs, "main"), (&fs, "main"), Some(&wgsl_module))
             }
+        }
+    }
+
+    /// Builds the pipelines for a WGSL module written by hand to the host interface
+    /// (`vs_main`, `fs_main` and, where present, `fs_steps`); `path` names it in errors.
+    pub fn prepare_wgsl(&self, source: &str, path: &str) -> Result<Prepared<'_>, RenderError> {
+        let module = sdfc_codegen::validate::wgsl_at(source, path)
+            .map_err(|e| RenderError::Interface(e.details))?;
+        let has = |name: &str, stage: wgpu::naga::ShaderStage| {
+            module
+                .entry_points
+                .iter()
+                .any(|e| e.name == name && e.stage == stage)
         };
+        for (name, stage) in [
+            ("vs_main", wgpu::naga::ShaderStage::Vertex),
+            ("fs_main", wgpu::naga::ShaderStage::Fragment),
+        ] {
+            if !has(name, stage) {
+                return Err(RenderError::Interface(format!(
+                    "{path}: the host interface needs a {stage:?} entry point `{name}` (docs/host-interface.md)"
+                )));
+            }
+        }
+        let steps = has("fs_steps", wgpu::naga::ShaderStage::Fragment);
+        let m = self.module(path, wgpu::ShaderSource::Wgsl(Cow::Borrowed(source)))?;
+        self.pipelines((&m, "vs_main"), (&m, "fs_main"), steps.then_some(&m))
+    }
+
+    /// The colour pipeline and, where `steps` has an `fs_steps` entry, the step pipeline.
+    fn pipelines(
+        &self,
+        (vs, vs_entry): (&wgpu::ShaderModule, &str),
+        (fs, fs_entry): (&wgpu::ShaderModule, &str),
+        steps: Option<&wgpu::ShaderModule>,
+    ) -> Result<Prepared<'_>, RenderError> {
         let bgl = self
             .device
             .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -182,14 +241,8 @@ impl Gpu {
                     cache: None,
                 })
         };
-        let color = pipeline(
-            color_vs.as_ref().unwrap_or(&wgsl_module),
-            vs_entry,
-            color_fs.as_ref().unwrap_or(&wgsl_module),
-            fs_entry,
-            COLOR,
-        );
-        let steps = pipeline(&wgsl_module, "vs_main", &wgsl_module, "fs_steps", STEPS);
+        let color = pipeline(vs, vs_entry, fs, fs_entry, COLOR);
+        let steps = steps.map(|m| pipeline(m, "vs_main", m, "fs_steps", STEPS));
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Gpu(format!("pipeline: {e}")));
         }
@@ -211,6 +264,7 @@ impl Gpu {
             gpu: self,
             color,
             steps,
+            shadows: false,
             uniforms,
             bind,
         })
@@ -233,9 +287,41 @@ pub fn quiet_wsi_probe() {
 pub struct Prepared<'g> {
     gpu: &'g Gpu,
     color: wgpu::RenderPipeline,
-    steps: wgpu::RenderPipeline,
+    steps: Option<wgpu::RenderPipeline>,
+    /// Whether the steps entry reports shadow-ray steps (generated shaders of scenes with
+    /// shadows).
+    shadows: bool,
     uniforms: wgpu::Buffer,
     bind: wgpu::BindGroup,
+}
+
+/// Two timestamps around a render pass, resolved and read back.
+struct Timer {
+    queries: wgpu::QuerySet,
+    resolve: wgpu::Buffer,
+    readback: wgpu::Buffer,
+}
+
+impl Timer {
+    fn new(device: &wgpu::Device) -> Timer {
+        let buffer = |usage| {
+            device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("sdfc timestamps"),
+                size: 16,
+                usage,
+                mapped_at_creation: false,
+            })
+        };
+        Timer {
+            queries: device.create_query_set(&wgpu::QuerySetDescriptor {
+                label: Some("sdfc timestamps"),
+                ty: wgpu::QueryType::Timestamp,
+                count: 2,
+            }),
+            resolve: buffer(wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC),
+            readback: buffer(wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST),
+        }
+    }
 }
 
 /// An offscreen target and its readback buffer.
@@ -308,6 +394,16 @@ impl Prepared<'_> {
         t: &Target2d,
         copy: bool,
     ) -> Result<(), RenderError> {
+        self.draw_timed(pipeline, t, copy, None)
+    }
+
+    fn draw_timed(
+        &self,
+        pipeline: &wgpu::RenderPipeline,
+        t: &Target2d,
+        copy: bool,
+        timer: Option<&Timer>,
+    ) -> Result<(), RenderError> {
         let device = &self.gpu.device;
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let view = t
@@ -328,11 +424,20 @@ impl Prepared<'_> {
                         store: wgpu::StoreOp::Store,
                     },
                 })],
+                timestamp_writes: timer.map(|t| wgpu::RenderPassTimestampWrites {
+                    query_set: &t.queries,
+                    beginning_of_pass_write_index: Some(0),
+                    end_of_pass_write_index: Some(1),
+                }),
                 ..Default::default()
             });
             pass.set_pipeline(pipeline);
             pass.set_bind_group(0, &self.bind, &[]);
             pass.draw(0..3, 0..1);
+        }
+        if let Some(t) = timer {
+            enc.resolve_query_set(&t.queries, 0..2, &t.resolve, 0);
+            enc.copy_buffer_to_buffer(&t.resolve, 0, &t.readback, 0, 16);
         }
         if copy {
             enc.copy_texture_to_buffer(
@@ -368,12 +473,21 @@ impl Prepared<'_> {
     }
 
     fn read(&self, t: &Target2d) -> Result<Vec<u8>, RenderError> {
+        let bytes = self.map(&t.readback)?;
+        let row = (t.width * t.bytes_per_pixel) as usize;
+        let mut out = Vec::with_capacity(row * t.height as usize);
+        for chunk in bytes.chunks_exact(t.padded_row as usize) {
+            out.extend_from_slice(&chunk[..row]);
+        }
+        Ok(out)
+    }
+
+    /// The contents of a MAP_READ buffer.
+    fn map(&self, buffer: &wgpu::Buffer) -> Result<Vec<u8>, RenderError> {
         let (tx, rx) = std::sync::mpsc::channel();
-        t.readback
-            .slice(..)
-            .map_async(wgpu::MapMode::Read, move |r| {
-                let _ = tx.send(r);
-            });
+        buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| {
+            let _ = tx.send(r);
+        });
         self.gpu
             .device
             .poll(wgpu::PollType::wait_indefinitely())
@@ -381,19 +495,12 @@ impl Prepared<'_> {
         rx.recv()
             .map_err(|e| RenderError::Gpu(e.to_string()))?
             .map_err(|e| RenderError::Gpu(e.to_string()))?;
-        let row = (t.width * t.bytes_per_pixel) as usize;
-        let mut out = Vec::with_capacity(row * t.height as usize);
-        {
-            let data = t
-                .readback
-                .slice(..)
-                .get_mapped_range()
-                .map_err(|e| RenderError::Gpu(e.to_string()))?;
-            for chunk in data.chunks_exact(t.padded_row as usize) {
-                out.extend_from_slice(&chunk[..row]);
-            }
-        }
-        t.readback.unmap();
+        let out = buffer
+            .slice(..)
+            .get_mapped_range()
+            .map_err(|e| RenderError::Gpu(e.to_string()))?
+            .to_vec();
+        buffer.unmap();
         Ok(out)
     }
 
@@ -414,7 +521,10 @@ impl Prepared<'_> {
         self.draw(&self.color, &color, true)?;
         let seconds = start.elapsed().as_secs_f64();
         let rgba = self.read(&color)?;
-        let stats = self.steps(req)?;
+        let stats = match self.steps {
+            Some(_) => self.steps(req)?,
+            None => StepStats::default(),
+        };
         Ok(Image {
             width: req.width,
             height: req.height,
@@ -425,35 +535,72 @@ impl Prepared<'_> {
         })
     }
 
-    /// Per-pixel primary-ray step counts for `req`, and their statistics.
+    /// Whether the shader reports step counts (generated shaders always do).
+    pub fn has_steps(&self) -> bool {
+        self.steps.is_some()
+    }
+
+    /// Per-pixel primary-ray step counts for `req`.
     pub fn step_counts(&self, req: &Request) -> Result<Vec<f32>, RenderError> {
+        Ok(self.step_pairs(req)?.into_iter().map(|(p, _)| p).collect())
+    }
+
+    /// Per-pixel (primary, shadow) step counts for `req`.
+    fn step_pairs(&self, req: &Request) -> Result<Vec<(f32, f32)>, RenderError> {
         self.check_size(req.width, req.height)?;
         self.set_uniforms(req);
-        let t = self.target(req.width, req.height, STEPS, 4);
-        self.draw(&self.steps, &t, true)?;
+        let pipeline = self.steps.as_ref().ok_or_else(|| {
+            RenderError::Interface("the shader has no `fs_steps` entry point".into())
+        })?;
+        let t = self.target(req.width, req.height, STEPS, 8);
+        self.draw(pipeline, &t, true)?;
         let bytes = self.read(&t)?;
+        let f = |b: &[u8]| f32::from_le_bytes([b[0], b[1], b[2], b[3]]);
         Ok(bytes
-            .chunks_exact(4)
-            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+            .chunks_exact(8)
+            .map(|b| (f(&b[..4]), f(&b[4..])))
             .collect())
     }
 
-    fn steps(&self, req: &Request) -> Result<StepStats, RenderError> {
-        Ok(StepStats::of(&self.step_counts(req)?))
+    /// Step statistics of `req`: primary rays, and shadow rays where the generated
+    /// shader's scene casts shadows (hand-written shaders report primary rays only).
+    pub fn steps(&self, req: &Request) -> Result<StepStats, RenderError> {
+        let pairs = self.step_pairs(req)?;
+        let primary: Vec<f32> = pairs.iter().map(|&(p, _)| p).collect();
+        let shadow: Vec<f32> = pairs.iter().map(|&(_, s)| s).collect();
+        Ok(StepStats::of(&primary).with_shadows(self.shadows, &shadow))
     }
 
-    /// Wall-clock seconds of `frames` timed draws of `req` (after a warm-up), for benchmarks.
-    pub fn time_frames(&self, req: &Request, frames: usize) -> Result<Vec<f64>, RenderError> {
+    /// Seconds of each of `frames` timed draws of `req` (after a warm-up), for benchmarks:
+    /// GPU timestamps around the render pass where the adapter has them, else the wall
+    /// clock from submission to completion. The flag says which.
+    pub fn time_frames(
+        &self,
+        req: &Request,
+        frames: usize,
+    ) -> Result<(Vec<f64>, bool), RenderError> {
         self.check_size(req.width, req.height)?;
         self.set_uniforms(req);
         let color = self.target(req.width, req.height, COLOR, 4);
         self.draw(&self.color, &color, false)?;
-        (0..frames)
+        let timer = self
+            .gpu
+            .has_timestamps()
+            .then(|| Timer::new(&self.gpu.device));
+        let period = self.gpu.queue.get_timestamp_period() as f64;
+        let times = (0..frames)
             .map(|_| {
                 let start = std::time::Instant::now();
-                self.draw(&self.color, &color, false)?;
-                Ok(start.elapsed().as_secs_f64())
+                self.draw_timed(&self.color, &color, false, timer.as_ref())?;
+                let wall = start.elapsed().as_secs_f64();
+                let Some(t) = &timer else {
+                    return Ok(wall);
+                };
+                let b = self.map(&t.readback)?;
+                let at = |i: usize| u64::from_le_bytes(b[i * 8..i * 8 + 8].try_into().unwrap());
+                Ok(at(1).saturating_sub(at(0)) as f64 * period * 1e-9)
             })
-            .collect()
+            .collect::<Result<Vec<f64>, RenderError>>()?;
+        Ok((times, timer.is_some()))
     }
 }

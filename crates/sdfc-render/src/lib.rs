@@ -52,6 +52,8 @@ pub struct StepStats {
     pub mean: f64,
     /// Most steps any pixel took.
     pub max: u32,
+    /// Mean shadow-ray steps per pixel (all lights), where the scene casts shadows.
+    pub shadow_mean: Option<f64>,
 }
 
 impl StepStats {
@@ -64,8 +66,27 @@ impl StepStats {
         StepStats {
             mean: sum / steps.len() as f64,
             max: steps.iter().fold(0.0f32, |a, &b| a.max(b)) as u32,
+            shadow_mean: None,
         }
     }
+
+    /// With the mean of per-pixel shadow steps, where the scene casts shadows.
+    pub fn with_shadows(self, shadows: bool, shadow_steps: &[f32]) -> StepStats {
+        StepStats {
+            shadow_mean: (shadows && !shadow_steps.is_empty()).then(|| {
+                shadow_steps.iter().map(|&s| s as f64).sum::<f64>() / shadow_steps.len() as f64
+            }),
+            ..self
+        }
+    }
+}
+
+/// Whether any of `program`'s lights casts shadows.
+pub fn casts_shadows(program: &sdfc_ir::Program) -> bool {
+    program
+        .lights
+        .iter()
+        .any(|l| l.shadow != sdfc_ir::Shadow::None)
 }
 
 /// A rendered image.
@@ -97,6 +118,9 @@ pub enum RenderError {
     /// The generated shader failed validation (a compiler bug).
     #[error(transparent)]
     Shader(#[from] sdfc_codegen::ValidationError),
+    /// A hand-written shader is not valid WGSL or does not follow the host interface.
+    #[error("{0}")]
+    Interface(String),
     /// wgpu reported an error while building pipelines or rendering.
     #[error("GPU error: {0}")]
     Gpu(String),
