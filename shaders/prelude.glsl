@@ -229,6 +229,46 @@ vec3 sky(vec3 rd) {
     return col;
 }
 
+// @item box_span
+/// The part (t_in, t_out) of the ray ro + t rd, 0 <= t <= MAX_DISTANCE, inside the box
+/// lo..hi; t_in > t_out when the ray misses it.
+vec2 box_span(vec3 ro, vec3 rd, vec3 lo, vec3 hi) {
+    vec2 span = vec2(0.0, MAX_DISTANCE);
+    for (int i = 0; i < 3; i = i + 1) {
+        if (abs(rd[i]) < 1e-9) {
+            if (ro[i] < lo[i] || ro[i] > hi[i]) {
+                return vec2(1.0, 0.0);
+            }
+        } else {
+            float a = (lo[i] - ro[i]) / rd[i];
+            float b = (hi[i] - ro[i]) / rd[i];
+            span = vec2(max(span.x, min(a, b)), min(span.y, max(a, b)));
+        }
+    }
+    return span;
+}
+
+// @item empty_span
+/// The span of a ray that meets nothing to march.
+vec2 empty_span() {
+    return vec2(1.0, 0.0);
+}
+
+// @item plane_hit
+/// The nearer of t and where the ray comes within HIT_EPSILON / 2 of the solid below the
+/// plane dot(p, n) = d, as a march would stop (0 when it starts inside).
+float plane_hit(float t, vec3 ro, vec3 rd, vec3 n, float d) {
+    float height = dot(ro, n) - d;
+    if (height <= 0.0) {
+        return 0.0;
+    }
+    float along = dot(rd, n);
+    if (along < 0.0) {
+        return min(t, max(height - 0.5 * HIT_EPSILON, 0.0) / -along);
+    }
+    return t;
+}
+
 // @item camera_ray
 /// The unit ray through pixel `frag` (top-left origin, pixel centres at .5) of a look-at
 /// camera with world up +Y and vertical field of view `fov_y`.
@@ -249,7 +289,7 @@ vec3 camera_ray(vec2 frag, vec2 resolution, vec3 eye, vec3 look_at, float fov_y)
 // @phase scene
 // Everything below calls the generated sdf_scene.
 
-// @item march
+// @item march @naive
 /// Sphere tracing: x = distance travelled (negative on a miss), y = steps taken.
 vec2 march(vec3 ro, vec3 rd) {
     float t = 0.0;
@@ -266,7 +306,51 @@ vec2 march(vec3 ro, vec3 rd) {
     return vec2(-1.0, float(MAX_STEPS));
 }
 
-// @item scene_normal
+// @item march @fast
+/// Sphere tracing between entering and leaving the bound of the scene's non-plane parts
+/// (`scene_span`), stopping at the nearest plane (`scene_planes`, met exactly), over-relaxed
+/// by RELAX with the overlap test and fallback of Keinert et al. 2014, and hitting once the
+/// distance is below PIXEL_CONE pixel footprints `cone * t` (or HIT_EPSILON if larger).
+/// x = distance travelled (negative on a miss), y = steps taken.
+vec2 march(vec3 ro, vec3 rd, float cone) {
+    float plane = scene_planes(ro, rd);
+    vec2 span = scene_span(ro, rd);
+    float end = min(span.y, plane);
+    float t = span.x;
+    float omega = RELAX;
+    float last_t = t;
+    float last_d = 0.0;
+    int steps = 1;
+    if (t <= end) {
+        for (int i = 0; i < MAX_STEPS; i = i + 1) {
+            steps = i + 1;
+            float d = sdf_scene(ro + rd * t);
+            if (omega > 1.0 && i > 0 && (d < 0.0 || d + last_d < t - last_t)) {
+                // The unbounding spheres no longer overlap: take the plain step instead.
+                omega = 1.0;
+                t = last_t + last_d;
+                continue;
+            }
+            if (d < max(HIT_EPSILON, cone * t)) {
+                return vec2(t, float(steps));
+            }
+            last_t = t;
+            last_d = d;
+            t = t + omega * d;
+            if (t > end) {
+                break;
+            }
+        }
+        if (t <= end) {
+            return vec2(-1.0, float(MAX_STEPS));
+        }
+    }
+    if (plane <= MAX_DISTANCE) {
+        return vec2(plane, float(steps));
+    }
+    return vec2(-1.0, float(steps));
+}
+// @item scene_normal @central
 /// The surface normal by central differences of the field.
 vec3 scene_normal(vec3 p) {
     vec2 e = vec2(NORMAL_EPSILON, 0.0);
@@ -277,7 +361,19 @@ vec3 scene_normal(vec3 p) {
     ));
 }
 
-// @item shadow_hard
+// @item scene_normal @tetra
+/// The surface normal from four samples at the corners of a tetrahedron (two fewer field
+/// evaluations than central differences).
+vec3 scene_normal(vec3 p) {
+    vec2 k = vec2(1.0, -1.0);
+    float e = NORMAL_EPSILON;
+    return normalize(
+        k.xyy * sdf_scene(p + k.xyy * e) + k.yyx * sdf_scene(p + k.yyx * e)
+            + k.yxy * sdf_scene(p + k.yxy * e) + k.xxx * sdf_scene(p + k.xxx * e)
+    );
+}
+
+// @item shadow_hard @full
 /// 1 if nothing lies between ro and maxt along rd, else 0.
 float shadow_hard(vec3 ro, vec3 rd, float maxt) {
     float t = SHADOW_START;
@@ -294,7 +390,29 @@ float shadow_hard(vec3 ro, vec3 rd, float maxt) {
     return 1.0;
 }
 
-// @item shadow_soft
+// @item shadow_hard @exit
+/// 1 if nothing lies between ro and maxt along rd, else 0.
+/// Stops where the ray leaves the scene's bound, and once it is fully dark; planes block it.
+float shadow_hard(vec3 ro, vec3 rd, float maxt) {
+    float t = SHADOW_START;
+    if (scene_planes(ro, rd) < maxt) {
+        return 0.0;
+    }
+    float end = min(maxt, scene_span(ro, rd).y);
+    for (int i = 0; i < SHADOW_STEPS; i = i + 1) {
+        if (t >= end) {
+            break;
+        }
+        float h = sdf_scene(ro + rd * t);
+        if (h < HIT_EPSILON) {
+            return 0.0;
+        }
+        t = t + h;
+    }
+    return 1.0;
+}
+
+// @item shadow_soft @full
 /// The lecture's soft shadow: the smallest k * h / t seen along the shadow ray.
 float shadow_soft(vec3 ro, vec3 rd, float maxt, float k) {
     float res = 1.0;
@@ -313,7 +431,34 @@ float shadow_soft(vec3 ro, vec3 rd, float maxt, float k) {
     return clamp(res, 0.0, 1.0);
 }
 
-// @item shadow_soft_improved
+// @item shadow_soft @exit
+/// The lecture's soft shadow: the smallest k * h / t seen along the shadow ray.
+/// Stops where the ray leaves the scene's bound, and once it is fully dark; planes block it.
+float shadow_soft(vec3 ro, vec3 rd, float maxt, float k) {
+    float res = 1.0;
+    float t = SHADOW_START;
+    if (scene_planes(ro, rd) < maxt) {
+        return 0.0;
+    }
+    float end = min(maxt, scene_span(ro, rd).y);
+    for (int i = 0; i < SHADOW_STEPS; i = i + 1) {
+        if (t >= end) {
+            break;
+        }
+        float h = sdf_scene(ro + rd * t);
+        if (h < HIT_EPSILON) {
+            return 0.0;
+        }
+        res = min(res, k * h / t);
+        if (res < SHADOW_DARK) {
+            return 0.0;
+        }
+        t = t + h;
+    }
+    return clamp(res, 0.0, 1.0);
+}
+
+// @item shadow_soft_improved @full
 /// The 2018 soft shadow, which estimates the closest approach between samples.
 float shadow_soft_improved(vec3 ro, vec3 rd, float maxt, float k) {
     float res = 1.0;
@@ -330,6 +475,37 @@ float shadow_soft_improved(vec3 ro, vec3 rd, float maxt, float k) {
         float y = h * h / (2.0 * ph);
         float d = sqrt(max(h * h - y * y, 0.0));
         res = min(res, k * d / max(0.0, t - y));
+        ph = h;
+        t = t + h;
+    }
+    return clamp(res, 0.0, 1.0);
+}
+
+// @item shadow_soft_improved @exit
+/// The 2018 soft shadow, which estimates the closest approach between samples.
+/// Stops where the ray leaves the scene's bound, and once it is fully dark; planes block it.
+float shadow_soft_improved(vec3 ro, vec3 rd, float maxt, float k) {
+    float res = 1.0;
+    float t = SHADOW_START;
+    if (scene_planes(ro, rd) < maxt) {
+        return 0.0;
+    }
+    float end = min(maxt, scene_span(ro, rd).y);
+    float ph = 1e10;
+    for (int i = 0; i < SHADOW_STEPS; i = i + 1) {
+        if (t >= end) {
+            break;
+        }
+        float h = sdf_scene(ro + rd * t);
+        if (h < HIT_EPSILON) {
+            return 0.0;
+        }
+        float y = h * h / (2.0 * ph);
+        float d = sqrt(max(h * h - y * y, 0.0));
+        res = min(res, k * d / max(0.0, t - y));
+        if (res < SHADOW_DARK) {
+            return 0.0;
+        }
         ph = h;
         t = t + h;
     }
@@ -357,7 +533,7 @@ float spot_cone(vec3 to_light, vec3 direction, float cos_outer, float cos_inner)
 // @phase lights
 // Everything below calls the generated scene_lights and scene_background.
 
-// @item shade_pixel
+// @item shade_pixel @naive
 /// The colour of the ray through `frag`: shaded surface, sky, or the step count.
 vec4 shade_pixel(vec2 frag, vec2 resolution, vec3 eye, vec3 look_at, float fov_y, int view_mode) {
     vec3 rd = camera_ray(frag, resolution, eye, look_at, fov_y);
@@ -374,4 +550,36 @@ vec4 shade_pixel(vec2 frag, vec2 resolution, vec3 eye, vec3 look_at, float fov_y
     Sample s = sample_scene(p);
     vec3 col = s.albedo * s.ambient + scene_lights(p, n, -rd, s);
     return vec4(clamp(col, vec3(0.0), vec3(1.0)), 1.0);
+}
+
+// @item shade_pixel @fast
+/// The colour of the ray through `frag`: shaded surface, sky, or the step count.
+vec4 shade_pixel(vec2 frag, vec2 resolution, vec3 eye, vec3 look_at, float fov_y, int view_mode) {
+    vec3 rd = camera_ray(frag, resolution, eye, look_at, fov_y);
+    vec2 hit = march(eye, rd, PIXEL_CONE * tan(0.5 * fov_y) / resolution.y);
+    if (view_mode == 1) {
+        float g = clamp(hit.y / STEP_VIEW_SCALE, 0.0, 1.0);
+        return vec4(g, g, g, 1.0);
+    }
+    if (hit.x < 0.0) {
+        return vec4(scene_background(rd), 1.0);
+    }
+    vec3 p = eye + rd * hit.x;
+    vec3 n = scene_normal(p);
+    Sample s = sample_scene(p);
+    vec3 col = s.albedo * s.ambient + scene_lights(p, n, -rd, s);
+    return vec4(clamp(col, vec3(0.0), vec3(1.0)), 1.0);
+}
+
+// @item pixel_steps @naive
+/// The primary ray's step count at `frag`, for step statistics.
+float pixel_steps(vec2 frag, vec2 resolution, vec3 eye, vec3 look_at, float fov_y) {
+    return march(eye, camera_ray(frag, resolution, eye, look_at, fov_y)).y;
+}
+
+// @item pixel_steps @fast
+/// The primary ray's step count at `frag`, for step statistics.
+float pixel_steps(vec2 frag, vec2 resolution, vec3 eye, vec3 look_at, float fov_y) {
+    vec3 rd = camera_ray(frag, resolution, eye, look_at, fov_y);
+    return march(eye, rd, PIXEL_CONE * tan(0.5 * fov_y) / resolution.y).y;
 }

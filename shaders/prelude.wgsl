@@ -229,6 +229,46 @@ fn sky(rd: vec3<f32>) -> vec3<f32> {
     return col;
 }
 
+// @item box_span
+/// The part (t_in, t_out) of the ray ro + t rd, 0 <= t <= MAX_DISTANCE, inside the box
+/// lo..hi; t_in > t_out when the ray misses it.
+fn box_span(ro: vec3<f32>, rd: vec3<f32>, lo: vec3<f32>, hi: vec3<f32>) -> vec2<f32> {
+    var span = vec2<f32>(0.0, MAX_DISTANCE);
+    for (var i = 0; i < 3; i = i + 1) {
+        if (abs(rd[i]) < 1e-9) {
+            if (ro[i] < lo[i] || ro[i] > hi[i]) {
+                return vec2<f32>(1.0, 0.0);
+            }
+        } else {
+            let a = (lo[i] - ro[i]) / rd[i];
+            let b = (hi[i] - ro[i]) / rd[i];
+            span = vec2<f32>(max(span.x, min(a, b)), min(span.y, max(a, b)));
+        }
+    }
+    return span;
+}
+
+// @item empty_span
+/// The span of a ray that meets nothing to march.
+fn empty_span() -> vec2<f32> {
+    return vec2<f32>(1.0, 0.0);
+}
+
+// @item plane_hit
+/// The nearer of t and where the ray comes within HIT_EPSILON / 2 of the solid below the
+/// plane dot(p, n) = d, as a march would stop (0 when it starts inside).
+fn plane_hit(t: f32, ro: vec3<f32>, rd: vec3<f32>, n: vec3<f32>, d: f32) -> f32 {
+    let height = dot(ro, n) - d;
+    if (height <= 0.0) {
+        return 0.0;
+    }
+    let along = dot(rd, n);
+    if (along < 0.0) {
+        return min(t, max(height - 0.5 * HIT_EPSILON, 0.0) / -along);
+    }
+    return t;
+}
+
 // @item camera_ray
 /// The unit ray through pixel `frag` (top-left origin, pixel centres at .5) of a look-at
 /// camera with world up +Y and vertical field of view `fov_y`.
@@ -249,7 +289,7 @@ fn camera_ray(frag: vec2<f32>, resolution: vec2<f32>, eye: vec3<f32>, look_at: v
 // @phase scene
 // Everything below calls the generated sdf_scene.
 
-// @item march
+// @item march @naive
 /// Sphere tracing: x = distance travelled (negative on a miss), y = steps taken.
 fn march(ro: vec3<f32>, rd: vec3<f32>) -> vec2<f32> {
     var t = 0.0;
@@ -266,7 +306,51 @@ fn march(ro: vec3<f32>, rd: vec3<f32>) -> vec2<f32> {
     return vec2<f32>(-1.0, f32(MAX_STEPS));
 }
 
-// @item scene_normal
+// @item march @fast
+/// Sphere tracing between entering and leaving the bound of the scene's non-plane parts
+/// (`scene_span`), stopping at the nearest plane (`scene_planes`, met exactly), over-relaxed
+/// by RELAX with the overlap test and fallback of Keinert et al. 2014, and hitting once the
+/// distance is below PIXEL_CONE pixel footprints `cone * t` (or HIT_EPSILON if larger).
+/// x = distance travelled (negative on a miss), y = steps taken.
+fn march(ro: vec3<f32>, rd: vec3<f32>, cone: f32) -> vec2<f32> {
+    let plane = scene_planes(ro, rd);
+    let span = scene_span(ro, rd);
+    let end = min(span.y, plane);
+    var t = span.x;
+    var omega = RELAX;
+    var last_t = t;
+    var last_d = 0.0;
+    var steps = 1;
+    if (t <= end) {
+        for (var i = 0; i < MAX_STEPS; i = i + 1) {
+            steps = i + 1;
+            let d = sdf_scene(ro + rd * t);
+            if (omega > 1.0 && i > 0 && (d < 0.0 || d + last_d < t - last_t)) {
+                // The unbounding spheres no longer overlap: take the plain step instead.
+                omega = 1.0;
+                t = last_t + last_d;
+                continue;
+            }
+            if (d < max(HIT_EPSILON, cone * t)) {
+                return vec2<f32>(t, f32(steps));
+            }
+            last_t = t;
+            last_d = d;
+            t = t + omega * d;
+            if (t > end) {
+                break;
+            }
+        }
+        if (t <= end) {
+            return vec2<f32>(-1.0, f32(MAX_STEPS));
+        }
+    }
+    if (plane <= MAX_DISTANCE) {
+        return vec2<f32>(plane, f32(steps));
+    }
+    return vec2<f32>(-1.0, f32(steps));
+}
+// @item scene_normal @central
 /// The surface normal by central differences of the field.
 fn scene_normal(p: vec3<f32>) -> vec3<f32> {
     let e = vec2<f32>(NORMAL_EPSILON, 0.0);
@@ -277,7 +361,19 @@ fn scene_normal(p: vec3<f32>) -> vec3<f32> {
     ));
 }
 
-// @item shadow_hard
+// @item scene_normal @tetra
+/// The surface normal from four samples at the corners of a tetrahedron (two fewer field
+/// evaluations than central differences).
+fn scene_normal(p: vec3<f32>) -> vec3<f32> {
+    let k = vec2<f32>(1.0, -1.0);
+    let e = NORMAL_EPSILON;
+    return normalize(
+        k.xyy * sdf_scene(p + k.xyy * e) + k.yyx * sdf_scene(p + k.yyx * e)
+            + k.yxy * sdf_scene(p + k.yxy * e) + k.xxx * sdf_scene(p + k.xxx * e),
+    );
+}
+
+// @item shadow_hard @full
 /// 1 if nothing lies between ro and maxt along rd, else 0.
 fn shadow_hard(ro: vec3<f32>, rd: vec3<f32>, maxt: f32) -> f32 {
     var t = SHADOW_START;
@@ -294,7 +390,29 @@ fn shadow_hard(ro: vec3<f32>, rd: vec3<f32>, maxt: f32) -> f32 {
     return 1.0;
 }
 
-// @item shadow_soft
+// @item shadow_hard @exit
+/// 1 if nothing lies between ro and maxt along rd, else 0.
+/// Stops where the ray leaves the scene's bound, and once it is fully dark; planes block it.
+fn shadow_hard(ro: vec3<f32>, rd: vec3<f32>, maxt: f32) -> f32 {
+    var t = SHADOW_START;
+    if (scene_planes(ro, rd) < maxt) {
+        return 0.0;
+    }
+    let end = min(maxt, scene_span(ro, rd).y);
+    for (var i = 0; i < SHADOW_STEPS; i = i + 1) {
+        if (t >= end) {
+            break;
+        }
+        let h = sdf_scene(ro + rd * t);
+        if (h < HIT_EPSILON) {
+            return 0.0;
+        }
+        t = t + h;
+    }
+    return 1.0;
+}
+
+// @item shadow_soft @full
 /// The lecture's soft shadow: the smallest k * h / t seen along the shadow ray.
 fn shadow_soft(ro: vec3<f32>, rd: vec3<f32>, maxt: f32, k: f32) -> f32 {
     var res = 1.0;
@@ -313,7 +431,34 @@ fn shadow_soft(ro: vec3<f32>, rd: vec3<f32>, maxt: f32, k: f32) -> f32 {
     return clamp(res, 0.0, 1.0);
 }
 
-// @item shadow_soft_improved
+// @item shadow_soft @exit
+/// The lecture's soft shadow: the smallest k * h / t seen along the shadow ray.
+/// Stops where the ray leaves the scene's bound, and once it is fully dark; planes block it.
+fn shadow_soft(ro: vec3<f32>, rd: vec3<f32>, maxt: f32, k: f32) -> f32 {
+    var res = 1.0;
+    var t = SHADOW_START;
+    if (scene_planes(ro, rd) < maxt) {
+        return 0.0;
+    }
+    let end = min(maxt, scene_span(ro, rd).y);
+    for (var i = 0; i < SHADOW_STEPS; i = i + 1) {
+        if (t >= end) {
+            break;
+        }
+        let h = sdf_scene(ro + rd * t);
+        if (h < HIT_EPSILON) {
+            return 0.0;
+        }
+        res = min(res, k * h / t);
+        if (res < SHADOW_DARK) {
+            return 0.0;
+        }
+        t = t + h;
+    }
+    return clamp(res, 0.0, 1.0);
+}
+
+// @item shadow_soft_improved @full
 /// The 2018 soft shadow, which estimates the closest approach between samples.
 fn shadow_soft_improved(ro: vec3<f32>, rd: vec3<f32>, maxt: f32, k: f32) -> f32 {
     var res = 1.0;
@@ -330,6 +475,37 @@ fn shadow_soft_improved(ro: vec3<f32>, rd: vec3<f32>, maxt: f32, k: f32) -> f32 
         let y = h * h / (2.0 * ph);
         let d = sqrt(max(h * h - y * y, 0.0));
         res = min(res, k * d / max(0.0, t - y));
+        ph = h;
+        t = t + h;
+    }
+    return clamp(res, 0.0, 1.0);
+}
+
+// @item shadow_soft_improved @exit
+/// The 2018 soft shadow, which estimates the closest approach between samples.
+/// Stops where the ray leaves the scene's bound, and once it is fully dark; planes block it.
+fn shadow_soft_improved(ro: vec3<f32>, rd: vec3<f32>, maxt: f32, k: f32) -> f32 {
+    var res = 1.0;
+    var t = SHADOW_START;
+    if (scene_planes(ro, rd) < maxt) {
+        return 0.0;
+    }
+    let end = min(maxt, scene_span(ro, rd).y);
+    var ph = 1e10;
+    for (var i = 0; i < SHADOW_STEPS; i = i + 1) {
+        if (t >= end) {
+            break;
+        }
+        let h = sdf_scene(ro + rd * t);
+        if (h < HIT_EPSILON) {
+            return 0.0;
+        }
+        let y = h * h / (2.0 * ph);
+        let d = sqrt(max(h * h - y * y, 0.0));
+        res = min(res, k * d / max(0.0, t - y));
+        if (res < SHADOW_DARK) {
+            return 0.0;
+        }
         ph = h;
         t = t + h;
     }
@@ -357,7 +533,7 @@ fn spot_cone(to_light: vec3<f32>, direction: vec3<f32>, cos_outer: f32, cos_inne
 // @phase lights
 // Everything below calls the generated scene_lights and scene_background.
 
-// @item shade_pixel
+// @item shade_pixel @naive
 /// The colour of the ray through `frag`: shaded surface, sky, or the step count.
 fn shade_pixel(frag: vec2<f32>, resolution: vec2<f32>, eye: vec3<f32>, look_at: vec3<f32>, fov_y: f32, view_mode: i32) -> vec4<f32> {
     let rd = camera_ray(frag, resolution, eye, look_at, fov_y);
@@ -374,4 +550,36 @@ fn shade_pixel(frag: vec2<f32>, resolution: vec2<f32>, eye: vec3<f32>, look_at: 
     let s = sample_scene(p);
     let col = s.albedo * s.ambient + scene_lights(p, n, -rd, s);
     return vec4<f32>(clamp(col, vec3<f32>(0.0), vec3<f32>(1.0)), 1.0);
+}
+
+// @item shade_pixel @fast
+/// The colour of the ray through `frag`: shaded surface, sky, or the step count.
+fn shade_pixel(frag: vec2<f32>, resolution: vec2<f32>, eye: vec3<f32>, look_at: vec3<f32>, fov_y: f32, view_mode: i32) -> vec4<f32> {
+    let rd = camera_ray(frag, resolution, eye, look_at, fov_y);
+    let hit = march(eye, rd, PIXEL_CONE * tan(0.5 * fov_y) / resolution.y);
+    if (view_mode == 1) {
+        let g = clamp(hit.y / STEP_VIEW_SCALE, 0.0, 1.0);
+        return vec4<f32>(g, g, g, 1.0);
+    }
+    if (hit.x < 0.0) {
+        return vec4<f32>(scene_background(rd), 1.0);
+    }
+    let p = eye + rd * hit.x;
+    let n = scene_normal(p);
+    let s = sample_scene(p);
+    let col = s.albedo * s.ambient + scene_lights(p, n, -rd, s);
+    return vec4<f32>(clamp(col, vec3<f32>(0.0), vec3<f32>(1.0)), 1.0);
+}
+
+// @item pixel_steps @naive
+/// The primary ray's step count at `frag`, for step statistics.
+fn pixel_steps(frag: vec2<f32>, resolution: vec2<f32>, eye: vec3<f32>, look_at: vec3<f32>, fov_y: f32) -> f32 {
+    return march(eye, camera_ray(frag, resolution, eye, look_at, fov_y)).y;
+}
+
+// @item pixel_steps @fast
+/// The primary ray's step count at `frag`, for step statistics.
+fn pixel_steps(frag: vec2<f32>, resolution: vec2<f32>, eye: vec3<f32>, look_at: vec3<f32>, fov_y: f32) -> f32 {
+    let rd = camera_ray(frag, resolution, eye, look_at, fov_y);
+    return march(eye, rd, PIXEL_CONE * tan(0.5 * fov_y) / resolution.y).y;
 }

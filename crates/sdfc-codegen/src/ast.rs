@@ -92,6 +92,33 @@ pub enum St {
         /// Where it came from.
         comment: Option<String>,
     },
+    /// A mutable variable.
+    Var {
+        /// Variable name.
+        name: String,
+        /// Its type.
+        ty: Ty,
+        /// Its first value.
+        value: Ex,
+    },
+    /// `name = value;`.
+    Assign {
+        /// The variable.
+        name: String,
+        /// Its new value.
+        value: Ex,
+    },
+    /// `if (lhs < rhs) { then } else { otherwise }` (no `else` when it is empty).
+    IfLess {
+        /// Left side.
+        lhs: Ex,
+        /// Right side.
+        rhs: Ex,
+        /// The block.
+        then: Vec<St>,
+        /// The other block.
+        otherwise: Vec<St>,
+    },
     /// A comment line.
     Comment(String),
     /// `return e;`.

@@ -31,6 +31,9 @@ pub struct Item {
     pub phase: Phase,
     /// The identifiers its text mentions.
     pub uses: BTreeSet<String>,
+    /// The variant it is (`// @item NAME @TAG`), chosen by the program's accelerations;
+    /// empty for items with one form.
+    pub tag: String,
 }
 
 /// All items of one language's prelude, in file order (split once, then cached).
@@ -58,13 +61,16 @@ fn split(src: &str) -> Vec<Item> {
                 text: String::new(),
                 phase,
                 uses: BTreeSet::new(),
+                tag: String::new(),
             });
-        } else if let Some(name) = line.strip_prefix("// @item ") {
+        } else if let Some(header) = line.strip_prefix("// @item ") {
+            let (name, tag) = header.split_once(" @").unwrap_or((header, ""));
             out.push(Item {
                 name: name.trim().to_string(),
                 text: String::new(),
                 phase,
                 uses: BTreeSet::new(),
+                tag: tag.trim().to_string(),
             });
         } else if let Some(item) = out.last_mut().filter(|i| !i.name.is_empty()) {
             item.text.push_str(line);
@@ -86,13 +92,30 @@ pub fn identifiers(code: &str) -> BTreeSet<&str> {
         .collect()
 }
 
-/// The items `code` needs, directly or through other items, in prelude order.
-pub fn needed(lang: Lang, code: &str) -> Vec<&'static Item> {
-    let all = items(lang);
+/// The variant tags an acceleration set selects: one of each pair.
+pub fn tags(accel: &sdfc_ir::Accel) -> [&'static str; 3] {
+    [
+        if accel.clip || accel.cone > 0.0 || accel.relax > 1.0 {
+            "fast"
+        } else {
+            "naive"
+        },
+        if accel.tetra { "tetra" } else { "central" },
+        if accel.shadow_exit { "exit" } else { "full" },
+    ]
+}
+
+/// The items `code` needs, directly or through other items, in prelude order, taking the
+/// variant of each that `tags` selects.
+pub fn needed(lang: Lang, code: &str, tags: &[&str]) -> Vec<&'static Item> {
+    let all: Vec<&'static Item> = items(lang)
+        .iter()
+        .filter(|i| i.tag.is_empty() || tags.contains(&i.tag.as_str()))
+        .collect();
     let mut want: BTreeSet<String> = identifiers(code).into_iter().map(String::from).collect();
     loop {
         let before = want.len();
-        for item in all {
+        for item in &all {
             if want.contains(&item.name) {
                 want.extend(item.uses.iter().cloned());
             }
@@ -101,7 +124,7 @@ pub fn needed(lang: Lang, code: &str) -> Vec<&'static Item> {
             break;
         }
     }
-    all.iter().filter(|i| want.contains(&i.name)).collect()
+    all.into_iter().filter(|i| want.contains(&i.name)).collect()
 }
 
 #[cfg(test)]
@@ -110,13 +133,13 @@ mod tests {
 
     #[test]
     fn both_preludes_define_the_same_items_in_the_same_order() {
-        let w: Vec<(String, Phase)> = items(Lang::Wgsl)
+        let w: Vec<(String, Phase, String)> = items(Lang::Wgsl)
             .iter()
-            .map(|i| (i.name.clone(), i.phase))
+            .map(|i| (i.name.clone(), i.phase, i.tag.clone()))
             .collect();
-        let g: Vec<(String, Phase)> = items(Lang::Glsl)
+        let g: Vec<(String, Phase, String)> = items(Lang::Glsl)
             .iter()
-            .map(|i| (i.name.clone(), i.phase))
+            .map(|i| (i.name.clone(), i.phase, i.tag.clone()))
             .collect();
         assert_eq!(w, g);
         assert!(w.len() > 20);
@@ -124,10 +147,35 @@ mod tests {
 
     #[test]
     fn needed_items_follow_dependencies() {
-        let names: Vec<String> = needed(Lang::Wgsl, "sd_round_box(p, h, r)")
+        let names: Vec<String> = needed(Lang::Wgsl, "sd_round_box(p, h, r)", &[])
             .into_iter()
             .map(|i| i.name.clone())
             .collect();
         assert_eq!(names, vec!["sd_box", "sd_round_box"]);
+    }
+
+    #[test]
+    fn tags_pick_one_variant_of_each_item() {
+        for accel in [sdfc_ir::Accel::naive(), sdfc_ir::Accel::default()] {
+            let chosen = needed(
+                Lang::Wgsl,
+                "shade_pixel shadow_soft pixel_steps",
+                &tags(&accel),
+            );
+            let mut names: Vec<&str> = chosen.iter().map(|i| i.name.as_str()).collect();
+            let all = names.len();
+            names.sort();
+            names.dedup();
+            assert_eq!(names.len(), all, "an item chosen twice: {names:?}");
+            for n in [
+                "march",
+                "scene_normal",
+                "shadow_soft",
+                "shade_pixel",
+                "pixel_steps",
+            ] {
+                assert!(names.contains(&n), "{n} missing for {accel:?}");
+            }
+        }
     }
 }

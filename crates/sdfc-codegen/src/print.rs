@@ -167,7 +167,14 @@ pub fn function(lang: Lang, f: &Function) -> String {
             params.join(", ")
         )),
     }
-    for s in &f.body {
+    statements(lang, &f.body, 1, &mut out);
+    out.push_str("}\n");
+    out
+}
+
+fn statements(lang: Lang, body: &[St], depth: usize, out: &mut String) {
+    let pad = "    ".repeat(depth);
+    for s in body {
         match s {
             St::Let {
                 name,
@@ -181,17 +188,47 @@ pub fn function(lang: Lang, f: &Function) -> String {
                     .map_or(String::new(), |c| format!(" // {c}"));
                 match lang {
                     Lang::Wgsl => {
-                        out.push_str(&format!("    let {name}: {} = {v};{c}\n", ty(lang, *t)))
+                        out.push_str(&format!("{pad}let {name}: {} = {v};{c}\n", ty(lang, *t)))
                     }
-                    Lang::Glsl => out.push_str(&format!("    {} {name} = {v};{c}\n", ty(lang, *t))),
+                    Lang::Glsl => {
+                        out.push_str(&format!("{pad}{} {name} = {v};{c}\n", ty(lang, *t)))
+                    }
                 }
             }
-            St::Comment(c) => out.push_str(&format!("    // {c}\n")),
-            St::Return(e) => out.push_str(&format!("    return {};\n", expr(lang, e))),
+            St::Var { name, ty: t, value } => {
+                let v = expr(lang, value);
+                match lang {
+                    Lang::Wgsl => {
+                        out.push_str(&format!("{pad}var {name}: {} = {v};\n", ty(lang, *t)))
+                    }
+                    Lang::Glsl => out.push_str(&format!("{pad}{} {name} = {v};\n", ty(lang, *t))),
+                }
+            }
+            St::Assign { name, value } => {
+                out.push_str(&format!("{pad}{name} = {};\n", expr(lang, value)))
+            }
+            St::IfLess {
+                lhs,
+                rhs,
+                then,
+                otherwise,
+            } => {
+                out.push_str(&format!(
+                    "{pad}if ({} < {}) {{\n",
+                    expr(lang, lhs),
+                    expr(lang, rhs)
+                ));
+                statements(lang, then, depth + 1, out);
+                if !otherwise.is_empty() {
+                    out.push_str(&format!("{pad}}} else {{\n"));
+                    statements(lang, otherwise, depth + 1, out);
+                }
+                out.push_str(&format!("{pad}}}\n"));
+            }
+            St::Comment(c) => out.push_str(&format!("{pad}// {c}\n")),
+            St::Return(e) => out.push_str(&format!("{pad}return {};\n", expr(lang, e))),
         }
     }
-    out.push_str("}\n");
-    out
 }
 
 #[cfg(test)]

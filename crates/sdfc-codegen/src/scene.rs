@@ -17,6 +17,8 @@ pub struct SceneCode {
     pub early: Vec<Function>,
     /// Functions after the prelude's lighting helpers (lights, background).
     pub late: Vec<Function>,
+    /// The prelude variants the program's accelerations select.
+    pub tags: [&'static str; 3],
 }
 
 /// Builds the scene's functions.
@@ -26,6 +28,7 @@ pub fn generate(p: &Program) -> SceneCode {
         names: HashMap::new(),
         parts: Default::default(),
         parts_done: Default::default(),
+        bounded_fns: Default::default(),
     };
     g.name_defs();
     let mut early = vec![];
@@ -39,6 +42,11 @@ pub fn generate(p: &Program) -> SceneCode {
         push(g.def_function(def), &g);
     }
     push(g.scene_function(), &g);
+    let tags = crate::prelude::tags(&p.accel);
+    if tags.contains(&"fast") || tags.contains(&"exit") {
+        push(g.span_function(), &g);
+        push(g.planes_function(), &g);
+    }
     let mut used_materials = BTreeSet::new();
     let sample = g.sample_function(&mut used_materials);
     let materials: Vec<Function> = used_materials
@@ -54,6 +62,7 @@ pub fn generate(p: &Program) -> SceneCode {
         consts: g.consts(),
         early,
         late,
+        tags,
     }
 }
 
@@ -64,6 +73,8 @@ struct Gen<'a> {
     parts: std::cell::RefCell<Vec<Function>>,
     /// How many helper functions were already emitted (for unique names).
     parts_done: std::cell::Cell<usize>,
+    /// The functions of unions with bounded children, by node and enclosing definition.
+    bounded_fns: std::cell::RefCell<HashMap<(N, Option<usize>), String>>,
 }
 
 /// Variable numbering and statements of the function being built.
@@ -387,6 +398,7 @@ impl Gen<'_> {
             | Node::Onion { child, .. }
             | Node::Lipschitz { child, .. }
             | Node::Guard { child, .. }
+            | Node::Bounded { child, .. }
             | Node::Paint { child, .. }
             | Node::Def { child, .. } => return Some((p.clone(), *child)),
             _ => return None,
@@ -529,6 +541,10 @@ impl Gen<'_> {
             acc
         };
         let value = match node {
+            Node::Union(c) if self.has_bounded(c) => {
+                let name = self.bounded_union(n, c, own_def);
+                Ex::call(name, vec![p.clone(), Ex::F(FAR)])
+            }
             Node::Union(c) if c.len() > PART => {
                 // A union of many children is split into helper functions of PART children,
                 // which keeps every function small for naga and for GPU compilers.
@@ -581,6 +597,102 @@ impl Gen<'_> {
             return value;
         }
         b.bind('d', Ty::F32, value, comment)
+    }
+
+    fn has_bounded(&self, children: &[N]) -> bool {
+        children
+            .iter()
+            .any(|&c| matches!(self.p.graph.node(c), Node::Bounded { .. }))
+    }
+
+    /// The function `fn(p, best) -> f32` for union `n`: `min(best, union)`, where each
+    /// bounded child is computed only while its box is nearer than the best distance so far.
+    fn bounded_union(&self, n: N, children: &[N], own_def: Option<usize>) -> String {
+        if let Some(name) = self.bounded_fns.borrow().get(&(n, own_def)) {
+            return name.clone();
+        }
+        let p = Ex::var("p");
+        let best = "dmin".to_string();
+        let mut body = vec![St::Var {
+            name: best.clone(),
+            ty: Ty::F32,
+            value: Ex::var("best"),
+        }];
+        let mut b = Body::new();
+        let mut boxes = 0;
+        for &c in children {
+            let Some((box_distance, block)) = self.bounded_block(c, &p, &best, own_def) else {
+                let d = self.dist(&mut b, c, &p, own_def);
+                b.stmts.push(St::Assign {
+                    name: best.clone(),
+                    value: Ex::call("min", vec![Ex::var(&best), d]),
+                });
+                continue;
+            };
+            boxes += 1;
+            body.append(&mut b.stmts);
+            body.push(St::IfLess {
+                lhs: box_distance,
+                rhs: Ex::var(&best),
+                then: block,
+                otherwise: vec![],
+            });
+        }
+        body.append(&mut b.stmts);
+        body.push(St::Return(Ex::var(&best)));
+        let index = self.bounded_fns.borrow().len();
+        let name = format!("sdf_bounds{index}");
+        self.parts.borrow_mut().push(Function {
+            doc: vec![format!(
+                "min(best, a union of {} children), skipping the {boxes} boxed ones while their box is farther than the best distance so far.",
+                children.len()
+            )],
+            name: name.clone(),
+            params: vec![("p".into(), Ty::Vec3), ("best".into(), Ty::F32)],
+            ret: Ty::F32,
+            body,
+        });
+        self.bounded_fns
+            .borrow_mut()
+            .insert((n, own_def), name.clone());
+        name
+    }
+
+    /// For a bounded child: the distance to its box, and the block that lowers `best` to
+    /// the child's distance.
+    fn bounded_block(
+        &self,
+        c: N,
+        p: &Ex,
+        best: &str,
+        own_def: Option<usize>,
+    ) -> Option<(Ex, Vec<St>)> {
+        let Node::Bounded { lo, hi, child } = *self.p.graph.node(c) else {
+            return None;
+        };
+        let (centre, half) = sdfc_ir::node::box_centre_half(lo, hi);
+        let v = |a: [f32; 3]| Ex::vec3(Ex::F(a[0]), Ex::F(a[1]), Ex::F(a[2]));
+        let local = if centre == [0.0; 3] {
+            p.clone()
+        } else {
+            Ex::bin(BinOp::Sub, p.clone(), v(centre))
+        };
+        let mut inner = Body::new();
+        let value = match self.p.graph.node(child) {
+            Node::Union(ic) => {
+                let name = self.bounded_union(child, ic, own_def);
+                Ex::call(name, vec![p.clone(), Ex::var(best)])
+            }
+            _ => {
+                let d = self.dist(&mut inner, child, p, own_def);
+                Ex::call("min", vec![Ex::var(best), d])
+            }
+        };
+        inner.stmts.push(St::Assign {
+            name: best.to_string(),
+            value,
+        });
+        Some((Ex::call("sd_box", vec![local, v(half)]), inner.stmts))
     }
 
     /// A helper function computing the union of `children` at the caller's point `p`.
@@ -654,6 +766,61 @@ impl Gen<'_> {
             stack.extend(node.children());
         }
         None
+    }
+
+    /// `scene_span(ro, rd)`: where a ray is inside the scene's bound.
+    fn span_function(&self) -> Function {
+        let (lo, hi) = self.p.clip_box();
+        let v = |a: [f32; 3]| Ex::vec3(Ex::F(a[0]), Ex::F(a[1]), Ex::F(a[2]));
+        let value = if self.p.accel.clip && self.p.clip_is_empty() {
+            Ex::call("empty_span", vec![])
+        } else if self.p.accel.clip {
+            Ex::call("box_span", vec![Ex::var("ro"), Ex::var("rd"), v(lo), v(hi)])
+        } else {
+            Ex::call(
+                "box_span",
+                vec![Ex::var("ro"), Ex::var("rd"), v([-1e18; 3]), v([1e18; 3])],
+            )
+        };
+        Function {
+            doc: vec![
+                "The part (t_in, t_out) of a ray inside the scene's bound, which no surface leaves.".into(),
+            ],
+            name: "scene_span".into(),
+            params: vec![("ro".into(), Ty::Vec3), ("rd".into(), Ty::Vec3)],
+            ret: Ty::Vec2,
+            body: vec![St::Return(value)],
+        }
+    }
+
+    /// `scene_planes(ro, rd)`: where a ray first meets one of the root union's planes.
+    fn planes_function(&self) -> Function {
+        let v = |a: [f32; 3]| Ex::vec3(Ex::F(a[0]), Ex::F(a[1]), Ex::F(a[2]));
+        let mut body = vec![St::Var {
+            name: "t".into(),
+            ty: Ty::F32,
+            value: Ex::F(FAR),
+        }];
+        for &(n, d) in &self.p.planes {
+            body.push(St::Assign {
+                name: "t".into(),
+                value: Ex::call(
+                    "plane_hit",
+                    vec![Ex::var("t"), Ex::var("ro"), Ex::var("rd"), v(n), Ex::F(d)],
+                ),
+            });
+        }
+        body.push(St::Return(Ex::var("t")));
+        Function {
+            doc: vec![format!(
+                "Where a ray first meets one of the scene's {} planes, exactly (1e30: none).",
+                self.p.planes.len()
+            )],
+            name: "scene_planes".into(),
+            params: vec![("ro".into(), Ty::Vec3), ("rd".into(), Ty::Vec3)],
+            ret: Ty::F32,
+            body,
+        }
     }
 
     fn scene_function(&self) -> Function {
@@ -938,6 +1105,7 @@ impl Gen<'_> {
                 Ex::var("p"),
                 Ex::bin(BinOp::Mul, Ex::var("n"), Ex::var("SHADOW_BIAS")),
             );
+            let l_dir = l.clone();
             let shadow = match light.shadow {
                 Shadow::None => None,
                 Shadow::Hard => Some(Ex::call("shadow_hard", vec![ro, l, maxt])),
@@ -950,15 +1118,39 @@ impl Gen<'_> {
                     vec![ro, l, maxt, Ex::F(k)],
                 )),
             };
-            if let Some(s) = shadow {
-                term = Ex::bin(BinOp::Mul, term, s);
+            let name = format!("c{i}");
+            match shadow {
+                // The fast lights trace no shadow ray towards a light the surface faces away
+                // from: its term is zero anyway.
+                Some(s) if self.p.accel.shadow_exit => {
+                    body.push(St::Comment(format!("{what} light {i}")));
+                    body.push(St::Var {
+                        name: name.clone(),
+                        ty: Ty::Vec3,
+                        value: term,
+                    });
+                    body.push(St::IfLess {
+                        lhs: Ex::F(0.0),
+                        rhs: Ex::call("dot", vec![Ex::var("n"), l_dir]),
+                        then: vec![St::Assign {
+                            name: name.clone(),
+                            value: Ex::bin(BinOp::Mul, Ex::var(&name), s),
+                        }],
+                        otherwise: vec![],
+                    });
+                }
+                shadow => {
+                    if let Some(s) = shadow {
+                        term = Ex::bin(BinOp::Mul, term, s);
+                    }
+                    body.push(St::Let {
+                        name: name.clone(),
+                        ty: Ty::Vec3,
+                        value: term,
+                        comment: Some(format!("{what} light {i}")),
+                    });
+                }
             }
-            body.push(St::Let {
-                name: format!("c{i}"),
-                ty: Ty::Vec3,
-                value: term,
-                comment: Some(format!("{what} light {i}")),
-            });
             terms.push(Ex::var(format!("c{i}")));
         }
         let total = terms
@@ -1012,7 +1204,32 @@ impl Gen<'_> {
             value,
             doc: doc.into(),
         };
-        vec![
+        let a = self.p.accel;
+        let tags = crate::prelude::tags(&a);
+        let mut fast = vec![];
+        if tags.contains(&"fast") {
+            fast.push(c(
+                "RELAX",
+                Ty::F32,
+                Ex::F(a.relax),
+                "Over-relaxation of the march's steps (1 = plain sphere tracing).",
+            ));
+            fast.push(c(
+                "PIXEL_CONE",
+                Ty::F32,
+                Ex::F(a.cone),
+                "Rays hit within this many pixel footprints (0 = HIT_EPSILON only).",
+            ));
+        }
+        if tags.contains(&"exit") {
+            fast.push(c(
+                "SHADOW_DARK",
+                Ty::F32,
+                Ex::F(sdfc_ir::SHADOW_DARK),
+                "A shadow ray this dark is fully dark.",
+            ));
+        }
+        let mut all = vec![
             c(
                 "MAX_STEPS",
                 Ty::I32,
@@ -1061,12 +1278,17 @@ impl Gen<'_> {
                 Ex::F(k.step_view_scale),
                 "Step count shown as white in the step view.",
             ),
-        ]
+        ];
+        all.append(&mut fast);
+        all
     }
 }
 
 /// How many children an n-ary operation combines in one expression before binding a variable.
 const CHAIN: usize = 8;
+
+/// The starting "best distance" of a bounded union: farther than any box.
+const FAR: f32 = 1e30;
 
 /// The most children of a union computed in one function.
 const PART: usize = 64;

@@ -141,7 +141,25 @@ impl<'a> Bounds<'a> {
                 Aabb::centred(self.hi3(h))
             }
             Node::Ellipsoid { radii } => Aabb::centred(self.hi3(radii)),
-            Node::Plane { .. } => Aabb::infinite(),
+            Node::Plane { n, d } => {
+                // An axis-aligned plane bounds a half-space; any other, everything.
+                let mut b = Aabb::infinite();
+                if let (Some(n), Some(d)) = (
+                    n.map(|e| pool.known(e))
+                        .into_iter()
+                        .collect::<Option<Vec<f32>>>(),
+                    pool.known(d),
+                ) && let Some(axis) = (0..3).find(|&i| n[i].abs() == 1.0)
+                    && (0..3).all(|i| i == axis || n[i] == 0.0)
+                {
+                    if n[axis] > 0.0 {
+                        b.hi[axis] = d;
+                    } else {
+                        b.lo[axis] = -d;
+                    }
+                }
+                b
+            }
             Node::Torus { major, minor, axis } => {
                 let (r, t) = (self.hi(major), self.hi(minor));
                 Self::along(axis, t, r + t)
@@ -319,7 +337,7 @@ impl<'a> Bounds<'a> {
             Node::Lipschitz { child, .. } | Node::Paint { child, .. } | Node::Def { child, .. } => {
                 self.of(child)
             }
-            Node::Guard { lo, hi, .. } => Aabb {
+            Node::Guard { lo, hi, .. } | Node::Bounded { lo, hi, .. } => Aabb {
                 lo: lo.map(f32::from_bits),
                 hi: hi.map(f32::from_bits),
             },

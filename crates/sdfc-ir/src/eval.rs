@@ -78,10 +78,7 @@ impl<'a> Frame<'a> {
     pub fn distance_of(&self, n: N, p: Vec3) -> f32 {
         let node = self.program.graph.node(n);
         match node {
-            Node::Union(c) => c
-                .iter()
-                .map(|&c| self.distance_of(c, p))
-                .fold(f32::INFINITY, f32::min),
+            Node::Union(c) => self.union_below(c, p, f32::INFINITY),
             Node::Intersection(c) => c
                 .iter()
                 .map(|&c| self.distance_of(c, p))
@@ -120,6 +117,44 @@ impl<'a> Frame<'a> {
                 let (q, child) = self.space(node, p).expect("non-leaf nodes map space");
                 self.post(node, p, self.distance_of(child, q))
             }
+        }
+    }
+
+    /// `min(best, union of children)`, skipping each bounded child whose box is at least
+    /// `best` so far away: the result is then still below the true distance, and exact where
+    /// it is below every skipped box.
+    fn union_below(&self, children: &[N], p: Vec3, best: f32) -> f32 {
+        let graph = &self.program.graph;
+        let box_of = |c: N| match *graph.node(c) {
+            Node::Bounded { lo, hi, .. } => {
+                let (centre, half) = crate::node::box_centre_half(lo, hi);
+                Some(sd_box(p - Vec3::from(centre), Vec3::from(half)))
+            }
+            _ => None,
+        };
+        let mut d = best;
+        for &c in children {
+            d = match *self.program.graph.node(c) {
+                Node::Bounded { .. } => {
+                    if box_of(c).is_some_and(|b| b >= d) {
+                        continue;
+                    }
+                    self.bounded_below(c, p, d)
+                }
+                _ => d.min(self.distance_of(c, p)),
+            };
+        }
+        d
+    }
+
+    /// `min(best, child)` of a bounded node whose box is nearer than `best`.
+    fn bounded_below(&self, c: N, p: Vec3, d: f32) -> f32 {
+        match *self.program.graph.node(c) {
+            Node::Bounded { child, .. } => match self.program.graph.node(child) {
+                Node::Union(inner) => self.union_below(inner, p, d),
+                _ => d.min(self.distance_of(child, p)),
+            },
+            _ => d.min(self.distance_of(c, p)),
         }
     }
 
@@ -242,6 +277,7 @@ impl<'a> Frame<'a> {
             | Node::Onion { child, .. }
             | Node::Lipschitz { child, .. }
             | Node::Guard { child, .. }
+            | Node::Bounded { child, .. }
             | Node::Paint { child, .. }
             | Node::Def { child, .. } => (p, child),
             _ => return None,

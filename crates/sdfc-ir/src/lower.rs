@@ -17,11 +17,16 @@ use crate::program::*;
 pub struct Options {
     /// Fold constants and apply the simplifying passes (off only to test that they are exact).
     pub optimize: bool,
+    /// The accelerations to build in.
+    pub accel: Accel,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Options { optimize: true }
+        Options {
+            optimize: true,
+            accel: Accel::default(),
+        }
     }
 }
 
@@ -49,7 +54,48 @@ pub fn lower(
         l.def(&name.value, tree)?;
     }
     let root = l.tree(&scene.root)?;
-    l.program(root, path, name)
+    let mut program = l.program(root, path, name)?;
+    program.accel = options.accel;
+    if options.accel.bounds {
+        crate::passes::bvh::apply(&mut program);
+    }
+    if options.accel.clip {
+        clip(&mut program);
+    }
+    Ok(program)
+}
+
+/// The root union's constant planes, met analytically, and the bound of everything else.
+fn clip(program: &mut Program) {
+    let children = match program.graph.node(program.root) {
+        Node::Union(c) => c.clone(),
+        _ => vec![program.root],
+    };
+    let mut bounds = Bounds::new(&program.graph, &program.pool);
+    let mut rest: Option<Aabb> = None;
+    for c in children {
+        let mut n = c;
+        while let Node::Paint { child, .. } | Node::Def { child, .. } = program.graph.node(n) {
+            n = *child;
+        }
+        if let Node::Plane { n: normal, d } = program.graph.node(n)
+            && let (Some(x), Some(y), Some(z), Some(d)) = (
+                program.pool.known(normal[0]),
+                program.pool.known(normal[1]),
+                program.pool.known(normal[2]),
+                program.pool.known(*d),
+            )
+        {
+            program.planes.push(([x, y, z], d));
+            continue;
+        }
+        let b = bounds.of(c);
+        rest = Some(rest.map_or(b, |r| r.union(&b)));
+    }
+    program.clip = rest.unwrap_or(Aabb {
+        lo: [f32::INFINITY; 3],
+        hi: [f32::NEG_INFINITY; 3],
+    });
 }
 
 struct Lowerer<'a> {
@@ -727,6 +773,9 @@ impl Lowerer<'_> {
             background,
             settings,
             origins: self.origins,
+            accel: Accel::naive(),
+            clip: Aabb::infinite(),
+            planes: vec![],
         })
     }
 

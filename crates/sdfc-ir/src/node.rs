@@ -88,6 +88,14 @@ pub enum Node {
         pad: u32,
         child: N,
     },
+    /// A child whose zero set lies inside the box `lo..hi` (stored as bits). As a union's
+    /// child it is skipped while the box is farther than the union's best distance so far;
+    /// alone it is the child.
+    Bounded {
+        lo: [u32; 3],
+        hi: [u32; 3],
+        child: N,
+    },
     /// Gives the subtree material `material` (an index into the program's materials).
     Paint { material: u32, child: N },
     /// The body of definition `def` (an index into the program's definitions).
@@ -111,6 +119,7 @@ impl Node {
             | Node::Bend { child, .. }
             | Node::Lipschitz { child, .. }
             | Node::Guard { child, .. }
+            | Node::Bounded { child, .. }
             | Node::Paint { child, .. }
             | Node::Def { child, .. } => vec![*child],
             Node::Union(c) | Node::Intersection(c) | Node::Difference(c) => c.clone(),
@@ -152,10 +161,53 @@ impl Node {
             Node::Bend { .. } => "bend",
             Node::Lipschitz { .. } => "Lipschitz correction",
             Node::Guard { .. } => "bound guard",
+            Node::Bounded { .. } => "bounding box",
             Node::Paint { .. } => "material",
             Node::Def { .. } => "definition",
         }
     }
+}
+
+impl Node {
+    /// The same node over other children (as many as [`Node::children`] returns).
+    pub fn with_children(&self, kids: Vec<N>) -> Node {
+        let mut node = self.clone();
+        match &mut node {
+            Node::Transform { child, .. }
+            | Node::Scale { child, .. }
+            | Node::Stretch { child, .. }
+            | Node::Round { child, .. }
+            | Node::Onion { child, .. }
+            | Node::Repeat { child, .. }
+            | Node::RepeatLimited { child, .. }
+            | Node::Mirror { child, .. }
+            | Node::Twist { child, .. }
+            | Node::Taper { child, .. }
+            | Node::Bend { child, .. }
+            | Node::Lipschitz { child, .. }
+            | Node::Guard { child, .. }
+            | Node::Bounded { child, .. }
+            | Node::Paint { child, .. }
+            | Node::Def { child, .. } => *child = kids[0],
+            Node::Union(c) | Node::Intersection(c) | Node::Difference(c) => *c = kids,
+            Node::SmoothUnion { children, .. }
+            | Node::SmoothIntersection { children, .. }
+            | Node::SmoothDifference { children, .. } => *children = kids,
+            _ => {}
+        }
+        node
+    }
+}
+
+/// The centre and half-extents of the box `lo..hi` stored as bits, as both the shaders and
+/// the CPU evaluator compute them.
+pub fn box_centre_half(lo: [u32; 3], hi: [u32; 3]) -> ([f32; 3], [f32; 3]) {
+    let lo = lo.map(f32::from_bits);
+    let hi = hi.map(f32::from_bits);
+    (
+        [0, 1, 2].map(|i| (lo[i] + hi[i]) * 0.5),
+        [0, 1, 2].map(|i| (hi[i] - lo[i]) * 0.5),
+    )
 }
 
 /// All nodes of a program, each distinct node stored once.

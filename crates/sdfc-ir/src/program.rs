@@ -32,7 +32,106 @@ pub struct Program {
     pub settings: Settings,
     /// Where each node came from, for comments: the RON construct and its line.
     pub origins: std::collections::HashMap<N, Origin>,
+    /// The accelerations the shaders and the CPU renderer apply.
+    pub accel: Accel,
+    /// The bound of the whole scene over all times (infinite sides unclipped): rays and shadow
+    /// rays march only inside it when `accel.clip` is on.
+    pub clip: crate::bounds::Aabb,
+    /// The planes `dot(p, n) = d` among the root union's children, which rays meet
+    /// analytically when `accel.clip` is on; `clip` then bounds the other children only.
+    pub planes: Vec<([f32; 3], f32)>,
 }
+
+/// Which accelerations rendering uses. Each keeps the picture (tested against the naive
+/// marcher); [`Accel::naive`] turns them all off, which is the benchmarks' yardstick.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Accel {
+    /// Large unions become a bounding-volume hierarchy, and union children whose bounding
+    /// box is farther than the best distance so far are skipped.
+    pub bounds: bool,
+    /// Rays march only between entering and leaving the scene's bound.
+    pub clip: bool,
+    /// Over-relaxed sphere tracing with this step factor (1 = off).
+    pub relax: f32,
+    /// The hit threshold grows with distance to this many pixel footprints (0 = off).
+    pub cone: f32,
+    /// Normals from four tetrahedral samples instead of six central differences.
+    pub tetra: bool,
+    /// Shadow rays stop at the scene's bound and as soon as they are fully dark.
+    pub shadow_exit: bool,
+}
+
+impl Accel {
+    /// Plain sphere tracing with a fixed epsilon, every node evaluated: what a person writes
+    /// from the tick.
+    pub fn naive() -> Accel {
+        Accel {
+            bounds: false,
+            clip: false,
+            relax: 1.0,
+            cone: 0.0,
+            tetra: false,
+            shadow_exit: false,
+        }
+    }
+
+    /// Whether any acceleration is on.
+    pub fn any(&self) -> bool {
+        *self != Accel::naive()
+    }
+}
+
+/// The default set: ray clipping with exact planes, tetrahedral normals and shadow-ray exits.
+/// Over-relaxation and the pixel cone lose or change the picture on the tasks, and the
+/// bounding-volume hierarchy is faster on the CPU renderer but slower on lavapipe (see
+/// docs/performance.md): each is opt-in with `--accel`.
+impl Default for Accel {
+    fn default() -> Accel {
+        Accel {
+            bounds: false,
+            clip: true,
+            relax: 1.0,
+            cone: 0.0,
+            tetra: true,
+            shadow_exit: true,
+        }
+    }
+}
+
+impl Program {
+    /// Whether nothing but planes is left to march (the clip box is empty).
+    pub fn clip_is_empty(&self) -> bool {
+        (0..3).any(|i| self.clip.lo[i] > self.clip.hi[i])
+    }
+
+    /// The box rays are clipped to: the scene's bound grown by a margin for rounding, with
+    /// infinite sides at ±1e18 (far beyond any march, and finite for every shader compiler).
+    pub fn clip_box(&self) -> ([f32; 3], [f32; 3]) {
+        let size = (0..3)
+            .map(|i| self.clip.hi[i] - self.clip.lo[i])
+            .filter(|v| v.is_finite())
+            .fold(0.0f32, f32::max);
+        let margin = 2.0 * self.settings.epsilon + 1e-4 * size;
+        let side = |v: f32, grow: f32| {
+            if v.is_finite() {
+                v + grow
+            } else {
+                1e18f32.copysign(v)
+            }
+        };
+        (
+            self.clip.lo.map(|v| side(v, -margin)),
+            self.clip.hi.map(|v| side(v, margin)),
+        )
+    }
+}
+
+/// The pixel-cone factor `--accel cone` means. Off by default: on the ground planes and
+/// repetitions of the tasks it moves grazing hits enough to change the picture.
+pub const DEFAULT_CONE: f32 = 0.5;
+
+/// Shadow rays that fall below this much light are fully dark (under half a colour step).
+pub const SHADOW_DARK: f32 = 0.002;
 
 /// Where an IR node was written in the scene file.
 #[derive(Debug, Clone, PartialEq)]

@@ -40,6 +40,7 @@ pub fn exprs_of(node: &Node, out: &mut Vec<E>) {
         | Node::Mirror { .. }
         | Node::Lipschitz { .. }
         | Node::Guard { .. }
+        | Node::Bounded { .. }
         | Node::Paint { .. }
         | Node::Def { .. } => {}
     }

@@ -6,8 +6,17 @@ use sdfc_ir::{Options, Program, lower};
 
 fn program(src: &str, optimize: bool) -> Program {
     let scene = sdfc_scene::parse_str(src).unwrap_or_else(|e| panic!("{src}: {e:?}"));
-    lower(&scene, "test.ron", src, "test", Options { optimize })
-        .unwrap_or_else(|e| panic!("{src}: {e:?}"))
+    lower(
+        &scene,
+        "test.ron",
+        src,
+        "test",
+        Options {
+            optimize,
+            ..Default::default()
+        },
+    )
+    .unwrap_or_else(|e| panic!("{src}: {e:?}"))
 }
 
 /// Checks that the scene `root` has distance `expected` at each point.

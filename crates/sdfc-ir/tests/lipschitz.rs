@@ -9,8 +9,17 @@ use sdfc_ir::{Options, Program, lower};
 fn program(root: &str, optimize: bool) -> Program {
     let src = format!("Scene(root: {root})");
     let scene = sdfc_scene::parse_str(&src).unwrap_or_else(|e| panic!("{root}: {e:?}"));
-    lower(&scene, "t.ron", &src, "t", Options { optimize })
-        .unwrap_or_else(|e| panic!("{root}: {e:?}"))
+    lower(
+        &scene,
+        "t.ron",
+        &src,
+        "t",
+        Options {
+            optimize,
+            ..Default::default()
+        },
+    )
+    .unwrap_or_else(|e| panic!("{root}: {e:?}"))
 }
 
 /// One example of every primitive and operator, including the warps the compiler corrects.

@@ -95,7 +95,7 @@ fn odd_sizes_read_back_row_by_row() {
     let r = cpu::Renderer::new(&p, req.time);
     for y in [0u32, 120, 240, 360, 480] {
         for x in (0..641u32).step_by(37) {
-            let (c, _) = r.shade_pixel(Vec2::new(x as f32 + 0.5, y as f32 + 0.5), &req);
+            let (c, _, _) = r.shade_pixel(Vec2::new(x as f32 + 0.5, y as f32 + 0.5), &req);
             let i = ((y * 641 + x) * 4) as usize;
             for ch in 0..3 {
                 let cpu = (c[ch].clamp(0.0, 1.0) * 255.0 + 0.5) as i32;

@@ -90,7 +90,19 @@ fn scene_text(root: &str) -> String {
 fn compile(src: &str, optimize: bool) -> Option<Program> {
     let scene = sdfc_scene::parse_str(src)
         .unwrap_or_else(|e| panic!("generated scene does not parse: {e:?}\n{src}"));
-    sdfc_ir::lower(&scene, "random.ron", src, "random", Options { optimize }).ok()
+    // The hierarchy is opt-in; random scenes exercise it on both renderers.
+    let accel = sdfc_ir::Accel {
+        bounds: true,
+        ..Default::default()
+    };
+    sdfc_ir::lower(
+        &scene,
+        "random.ron",
+        src,
+        "random",
+        Options { optimize, accel },
+    )
+    .ok()
 }
 
 fn point() -> impl Strategy<Value = Vec3> {

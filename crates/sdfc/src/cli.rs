@@ -33,6 +33,8 @@ pub enum Command {
         /// Write to this file instead of standard output.
         #[arg(short, long)]
         output: Option<String>,
+        #[command(flatten)]
+        accel: AccelArgs,
     },
     /// Evaluate the scene's signed distance (and optionally albedo) at points.
     Eval {
@@ -86,6 +88,8 @@ pub enum Command {
         /// Which generated shader the GPU runs.
         #[arg(long, value_enum, default_value = "wgsl")]
         target: RenderTargetArg,
+        #[command(flatten)]
+        accel: AccelArgs,
     },
     /// Open a live preview window that re-renders when the scene file is saved.
     Preview {
@@ -115,6 +119,12 @@ pub enum Command {
         /// Where to render (`auto` means the GPU, or an error).
         #[arg(long, value_enum, default_value = "gpu")]
         device: DeviceArg,
+        #[command(flatten)]
+        accel: AccelArgs,
+        /// Benchmark this hand-written WGSL module (host interface: `vs_main`, `fs_main`,
+        /// optionally `fs_steps`) instead of the generated shader, with the scene's camera.
+        #[arg(long, value_name = "FILE.wgsl", conflicts_with_all = ["naive", "accel"])]
+        shader: Option<String>,
     },
     /// Render the tick's six tasks: TaskN.png and "fragment_shader - TaskN.glsl" (GLSL 3.30).
     Tasks {
@@ -138,6 +148,68 @@ pub enum Command {
         zip: bool,
     },
 }
+
+/// Which accelerations to compile in.
+#[derive(Debug, Clone, clap::Args)]
+pub struct AccelArgs {
+    /// The yardstick: plain sphere tracing, fixed epsilon, every node evaluated, central
+    /// differences, full shadow rays (the same as `--accel none`).
+    #[arg(long, conflicts_with = "accel")]
+    pub naive: bool,
+    /// Accelerations to use, comma-separated: `bounds`, `clip`, `cone`, `relax` or
+    /// `relax=F`, `tetra`, `shadow`; or `all` or `none`. Default: `clip,tetra,shadow`.
+    #[arg(long, value_name = "LIST")]
+    pub accel: Option<String>,
+}
+
+impl AccelArgs {
+    /// The accelerations asked for.
+    pub fn resolve(&self) -> Result<sdfc_ir::Accel, String> {
+        if self.naive {
+            return Ok(sdfc_ir::Accel::naive());
+        }
+        let Some(list) = &self.accel else {
+            return Ok(sdfc_ir::Accel::default());
+        };
+        let mut a = sdfc_ir::Accel::naive();
+        for word in list.split(',').map(str::trim).filter(|w| !w.is_empty()) {
+            match word {
+                "none" => a = sdfc_ir::Accel::naive(),
+                "all" => {
+                    a = sdfc_ir::Accel {
+                        bounds: true,
+                        cone: sdfc_ir::DEFAULT_CONE,
+                        relax: DEFAULT_RELAX,
+                        ..sdfc_ir::Accel::default()
+                    }
+                }
+                "bounds" => a.bounds = true,
+                "clip" => a.clip = true,
+                "cone" => a.cone = sdfc_ir::DEFAULT_CONE,
+                "tetra" => a.tetra = true,
+                "shadow" => a.shadow_exit = true,
+                "relax" => a.relax = DEFAULT_RELAX,
+                w => match w.strip_prefix("relax=").map(str::parse::<f32>) {
+                    Some(Ok(f)) if (1.0..=2.0).contains(&f) => a.relax = f,
+                    Some(_) => {
+                        return Err(format!(
+                            "--accel: `{w}`: the relaxation factor must be a number from 1 to 2"
+                        ));
+                    }
+                    None => {
+                        return Err(format!(
+                            "--accel: unknown acceleration `{w}`; expected bounds, clip, cone, relax, relax=F, tetra, shadow, all or none"
+                        ));
+                    }
+                },
+            }
+        }
+        Ok(a)
+    }
+}
+
+/// The step factor `relax` means without a value.
+pub const DEFAULT_RELAX: f32 = 1.5;
 
 /// `--view`.
 #[derive(Debug, Clone, Copy, ValueEnum)]

@@ -13,10 +13,26 @@ use crate::diagnostics::Failure;
 use crate::output;
 use crate::render;
 
-/// Loads and lowers a scene file.
+/// Loads and lowers a scene file with the default accelerations.
 pub fn compile_file(path: &str) -> Result<sdfc_ir::Program, Failure> {
+    compile_with(path, sdfc_ir::Accel::default())
+}
+
+/// Loads and lowers a scene file with the accelerations `accel`.
+pub fn compile_with(path: &str, accel: sdfc_ir::Accel) -> Result<sdfc_ir::Program, Failure> {
     let loaded = sdfc_scene::load(path).map_err(|e| Failure::Load(Box::new(e)))?;
-    sdfc_ir::compile(&loaded).map_err(|diagnostic| Failure::Scene {
+    let options = sdfc_ir::Options {
+        accel,
+        ..Default::default()
+    };
+    sdfc_ir::lower(
+        &loaded.scene,
+        &loaded.path,
+        &loaded.source,
+        &loaded.name(),
+        options,
+    )
+    .map_err(|diagnostic| Failure::Scene {
         path: loaded.path.clone(),
         source: loaded.source.clone(),
         diagnostic: Box::new(diagnostic),
@@ -52,7 +68,9 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             target,
             stage,
             output,
+            accel,
         } => {
+            let accel = accel.resolve().map_err(Failure::Plain)?;
             let target: sdfc_codegen::Target = target.into();
             let stage: sdfc_codegen::Stage = stage.into();
             if target == sdfc_codegen::Target::Shadertoy && stage == sdfc_codegen::Stage::Vertex {
@@ -61,7 +79,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
                         .into(),
                 ));
             }
-            let program = compile_file(&file)?;
+            let program = compile_with(&file, accel)?;
             let text = sdfc_codegen::generate(&program, target, stage)
                 .map_err(|e| Failure::Plain(e.to_string()))?;
             output::write(output.as_deref(), &text)
@@ -136,13 +154,15 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             view,
             device,
             target,
+            accel,
         } => {
             if !time.is_finite() {
                 return Err(Failure::Plain(format!(
                     "--time must be a finite number, found {time}"
                 )));
             }
-            let program = compile_file(&file)?;
+            let accel = accel.resolve().map_err(Failure::Plain)?;
+            let program = compile_with(&file, accel)?;
             let cam = render::camera(
                 &program,
                 camera.as_deref(),
@@ -163,11 +183,16 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             eprintln!("{}", render::summary(&output, &img));
             Ok(())
         }
-        Command::Bench { files, width, height, frames, device } => {
+        Command::Bench { files, width, height, frames, device, accel, shader } => {
+            let accel = accel.resolve().map_err(Failure::Plain)?;
+            let shader = match &shader {
+                Some(path) => Some(crate::bench::HandWritten::read(path)?),
+                None => None,
+            };
             for file in &files {
-                let program = compile_file(file)?;
+                let program = compile_with(file, accel)?;
                 let req = Request { width, height, camera: program.cameras[program.screenshot_camera].1, time: 0.0, view: View::Shaded };
-                let m = crate::bench::measure(file, &program, &req, frames, device)?;
+                let m = crate::bench::measure(file, &program, shader.as_ref(), &req, frames, device)?;
                 output::write(None, &format!("{}\n", m.json()))?;
             }
             Ok(())

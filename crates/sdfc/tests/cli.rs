@@ -464,3 +464,78 @@ fn oversized_and_huge_inputs_get_a_limit_or_a_result_never_a_crash() {
     );
     assert_eq!(String::from_utf8_lossy(&out.stdout).trim(), "2");
 }
+
+#[test]
+fn acceleration_flags_change_the_shader_and_bad_ones_are_clear_errors() {
+    let compile = |extra: &[&str]| {
+        let mut args = vec!["compile", "scenes/task4.ron", "--target", "wgsl"];
+        args.extend(extra);
+        let out = sdfc(&args, None);
+        assert_eq!(out.status.code(), Some(0), "{extra:?}");
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let fast = compile(&[]);
+    assert!(fast.contains("fn scene_span") && fast.contains("fn scene_planes"));
+    let naive = compile(&["--naive"]);
+    assert!(!naive.contains("scene_span") && !naive.contains("RELAX"));
+    assert_eq!(naive, compile(&["--accel", "none"]));
+    let bvh = compile(&["--accel", "clip,bounds"]);
+    assert!(bvh.contains("fn scene_span"));
+    for (args, needle) in [
+        (vec!["--accel", "warp"], "unknown acceleration `warp`"),
+        (vec!["--accel", "relax=3"], "from 1 to 2"),
+        (vec!["--naive", "--accel", "clip"], "cannot be used with"),
+    ] {
+        let mut all = vec!["compile", "scenes/task1.ron", "--target", "wgsl"];
+        all.extend(args.iter());
+        let out = sdfc(&all, None);
+        assert_ne!(out.status.code(), Some(0), "{args:?}");
+        assert!(
+            String::from_utf8_lossy(&out.stderr).contains(needle),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    let broken = scratch("broken.wgsl", b"fn fs_main( {");
+    let out = sdfc(
+        &[
+            "bench",
+            "scenes/task1.ron",
+            "--shader",
+            &broken,
+            "--device",
+            "cpu",
+        ],
+        None,
+    );
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("needs --device gpu"));
+    // On the GPU (lavapipe in CI), naga's message names the file, line and column.
+    let out = sdfc(
+        &[
+            "bench",
+            "scenes/task1.ron",
+            "--shader",
+            &broken,
+            "--width",
+            "8",
+            "--height",
+            "8",
+            "--frames",
+            "1",
+        ],
+        None,
+    );
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("broken.wgsl:1:"),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let out = sdfc(
+        &["bench", "scenes/task1.ron", "--shader", "/nonexistent.wgsl"],
+        None,
+    );
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("cannot read `/nonexistent.wgsl`"));
+}

@@ -4,6 +4,7 @@
 //! Running them at construction time, bottom-up, means each rule only ever sees children that
 //! are already simplified, so one pass over the scene reaches the fixed point.
 
+pub mod bvh;
 pub mod flatten;
 pub mod identity;
 pub mod transforms;

@@ -20,7 +20,7 @@ pub fn render(program: &Program, req: &Request) -> Image {
         k: program.march_constants(),
     };
     let (w, h) = (req.width as usize, req.height as usize);
-    let pixels: Vec<([f32; 4], f32)> = (0..w * h)
+    let pixels: Vec<([f32; 4], f32, u32)> = (0..w * h)
         .into_par_iter()
         .map(|i| {
             let frag = Vec2::new((i % w) as f32 + 0.5, (i / w) as f32 + 0.5);
@@ -28,18 +28,24 @@ pub fn render(program: &Program, req: &Request) -> Image {
         })
         .collect();
     let mut rgba = Vec::with_capacity(w * h * 4);
-    for (c, _) in &pixels {
+    for (c, _, _) in &pixels {
         rgba.extend(c.iter().map(|&v| (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8));
     }
-    let steps: Vec<f32> = pixels.iter().map(|&(_, s)| s).collect();
+    let steps: Vec<f32> = pixels.iter().map(|&(_, s, _)| s).collect();
+    let shadow: Vec<f32> = pixels.iter().map(|&(_, _, s)| s as f32).collect();
     Image {
         width: req.width,
         height: req.height,
         rgba,
-        stats: StepStats::of(&steps),
+        stats: StepStats::of(&steps).with_shadows(crate::casts_shadows(program), &shadow),
         device: format!("CPU renderer ({} threads)", rayon::current_num_threads()),
         seconds: start.elapsed().as_secs_f64(),
     }
+}
+
+/// Whether the program marches with the prelude's `@fast` variant.
+pub fn fast(a: &sdfc_ir::Accel) -> bool {
+    a.clip || a.cone > 0.0 || a.relax > 1.0
 }
 
 /// The per-pixel pipeline, one definition of each formula.
@@ -63,9 +69,15 @@ impl<'a> Renderer<'a> {
         self.frame.distance(p)
     }
 
-    /// Sphere tracing: (distance travelled or -1 on a miss, steps taken).
-    pub fn march(&self, ro: Vec3, rd: Vec3) -> (f32, f32) {
+    /// The march of the prelude variant the program's accelerations select: (distance
+    /// travelled or -1 on a miss, steps taken). `cone` is the pixel footprint per unit of
+    /// distance.
+    pub fn march(&self, ro: Vec3, rd: Vec3, cone: f32) -> (f32, f32) {
         let s = self.program.settings;
+        let a = self.program.accel;
+        if crate::cpu::fast(&a) {
+            return self.march_fast(ro, rd, a.cone * cone);
+        }
         let mut t = 0.0f32;
         for i in 0..s.max_steps {
             let d = self.sdf(ro + rd * t);
@@ -80,9 +92,102 @@ impl<'a> Renderer<'a> {
         (-1.0, s.max_steps as f32)
     }
 
-    /// The normal by central differences.
+    /// The prelude's `box_span` over the scene's clip box.
+    pub fn span(&self, ro: Vec3, rd: Vec3) -> (f32, f32) {
+        if self.program.accel.clip && self.program.clip_is_empty() {
+            return (1.0, 0.0);
+        }
+        let (lo, hi) = if self.program.accel.clip {
+            self.program.clip_box()
+        } else {
+            ([-1e18; 3], [1e18; 3])
+        };
+        let mut span = (0.0f32, self.program.settings.max_distance);
+        for i in 0..3 {
+            if rd[i].abs() < 1e-9 {
+                if ro[i] < lo[i] || ro[i] > hi[i] {
+                    return (1.0, 0.0);
+                }
+            } else {
+                let a = (lo[i] - ro[i]) / rd[i];
+                let b = (hi[i] - ro[i]) / rd[i];
+                span = (span.0.max(a.min(b)), span.1.min(a.max(b)));
+            }
+        }
+        span
+    }
+
+    /// The prelude's `scene_planes`: where the ray first meets a root plane (1e30: none).
+    pub fn planes(&self, ro: Vec3, rd: Vec3) -> f32 {
+        let mut t = 1e30f32;
+        for &(n, d) in &self.program.planes {
+            let n = Vec3::from(n);
+            let height = ro.dot(n) - d;
+            if height <= 0.0 {
+                return 0.0;
+            }
+            let along = rd.dot(n);
+            if along < 0.0 {
+                t = t.min((height - 0.5 * self.program.settings.epsilon).max(0.0) / -along);
+            }
+        }
+        t
+    }
+
+    fn march_fast(&self, ro: Vec3, rd: Vec3, cone: f32) -> (f32, f32) {
+        let s = self.program.settings;
+        let plane = self.planes(ro, rd);
+        let span = self.span(ro, rd);
+        let end = span.1.min(plane);
+        let mut t = span.0;
+        let mut omega = self.program.accel.relax;
+        let (mut last_t, mut last_d) = (t, 0.0f32);
+        let mut steps = 1;
+        if t <= end {
+            for i in 0..s.max_steps {
+                steps = i + 1;
+                let d = self.sdf(ro + rd * t);
+                if omega > 1.0 && i > 0 && (d < 0.0 || d + last_d < t - last_t) {
+                    omega = 1.0;
+                    t = last_t + last_d;
+                    continue;
+                }
+                if d < s.epsilon.max(cone * t) {
+                    return (t, steps as f32);
+                }
+                last_t = t;
+                last_d = d;
+                t += omega * d;
+                if t > end {
+                    break;
+                }
+            }
+            if t <= end {
+                return (-1.0, s.max_steps as f32);
+            }
+        }
+        if plane <= s.max_distance {
+            return (plane, steps as f32);
+        }
+        (-1.0, steps as f32)
+    }
+
+    /// The normal: tetrahedral samples or central differences, as the program selects.
     pub fn normal(&self, p: Vec3) -> Vec3 {
         let e = self.k.normal_epsilon;
+        if self.program.accel.tetra {
+            let (a, b, c, d) = (
+                Vec3::new(1.0, -1.0, -1.0),
+                Vec3::new(-1.0, -1.0, 1.0),
+                Vec3::new(-1.0, 1.0, -1.0),
+                Vec3::new(1.0, 1.0, 1.0),
+            );
+            return (a * self.sdf(p + a * e)
+                + b * self.sdf(p + b * e)
+                + c * self.sdf(p + c * e)
+                + d * self.sdf(p + d * e))
+            .normalize();
+        }
         let (x, y, z) = (Vec3::X * e, Vec3::Y * e, Vec3::Z * e);
         Vec3::new(
             self.sdf(p + x) - self.sdf(p - x),
@@ -92,19 +197,29 @@ impl<'a> Renderer<'a> {
         .normalize()
     }
 
-    /// How much of a light at distance `maxt` along `rd` reaches `ro` (0 = fully shadowed).
-    pub fn shadow(&self, mode: Shadow, ro: Vec3, rd: Vec3, maxt: f32) -> f32 {
+    /// How much of a light at distance `maxt` along `rd` reaches `ro` (0 = fully shadowed),
+    /// and the steps the shadow ray took.
+    pub fn shadow(&self, mode: Shadow, ro: Vec3, rd: Vec3, maxt: f32) -> (f32, u32) {
         let eps = self.program.settings.epsilon;
+        let exit = self.program.accel.shadow_exit;
+        if exit && self.planes(ro, rd) < maxt {
+            return (0.0, 0);
+        }
+        let end = if exit {
+            maxt.min(self.span(ro, rd).1)
+        } else {
+            maxt
+        };
         let mut res = 1.0f32;
         let mut t = self.k.shadow_start;
         let mut ph = 1e10f32;
-        for _ in 0..self.k.shadow_steps {
-            if t >= maxt {
-                break;
+        for i in 0..self.k.shadow_steps {
+            if t >= end {
+                return (Self::shadow_value(mode, res), i);
             }
             let h = self.sdf(ro + rd * t);
             if h < eps {
-                return 0.0;
+                return (0.0, i + 1);
             }
             match mode {
                 Shadow::None | Shadow::Hard => {}
@@ -116,8 +231,15 @@ impl<'a> Renderer<'a> {
                     ph = h;
                 }
             }
+            if exit && matches!(mode, Shadow::Soft { .. }) && res < sdfc_ir::SHADOW_DARK {
+                return (0.0, i + 1);
+            }
             t += h;
         }
+        (Self::shadow_value(mode, res), self.k.shadow_steps)
+    }
+
+    fn shadow_value(mode: Shadow, res: f32) -> f32 {
         if matches!(mode, Shadow::Hard) {
             1.0
         } else {
@@ -135,9 +257,11 @@ impl<'a> Renderer<'a> {
         s.albedo * (s.diffuse * diff) + Vec3::splat(s.specular * spec)
     }
 
-    /// Diffuse and specular light from every light, with shadows.
-    pub fn lights(&self, p: Vec3, n: Vec3, v: Vec3, s: &Surface) -> Vec3 {
+    /// Diffuse and specular light from every light, with shadows, and the shadow rays'
+    /// steps.
+    pub fn lights(&self, p: Vec3, n: Vec3, v: Vec3, s: &Surface) -> (Vec3, u32) {
         let mut c = Vec3::ZERO;
+        let mut steps = 0;
         for light in &self.program.lights {
             let (l, maxt, cone) = match &light.kind {
                 LightKind::Point { position } => {
@@ -163,12 +287,16 @@ impl<'a> Renderer<'a> {
                 ),
             };
             let mut term = Vec3::from(light.color) * Self::blinn_phong(n, v, l, s) * cone;
-            if light.shadow != Shadow::None {
-                term *= self.shadow(light.shadow, p + n * self.k.shadow_bias, l, maxt);
+            // The fast lights skip shadow rays towards lights the surface faces away from.
+            let faces = !self.program.accel.shadow_exit || n.dot(l) > 0.0;
+            if light.shadow != Shadow::None && faces {
+                let (lit, n) = self.shadow(light.shadow, p + n * self.k.shadow_bias, l, maxt);
+                term *= lit;
+                steps += n;
             }
             c += term;
         }
-        c
+        (c, steps)
     }
 
     /// What a ray that hits nothing sees.
@@ -182,8 +310,9 @@ impl<'a> Renderer<'a> {
         }
     }
 
-    /// The colour of the ray through `frag` and its primary step count.
-    pub fn shade_pixel(&self, frag: Vec2, req: &Request) -> ([f32; 4], f32) {
+    /// The colour of the ray through `frag`, its primary step count and its shadow rays'
+    /// steps.
+    pub fn shade_pixel(&self, frag: Vec2, req: &Request) -> ([f32; 4], f32, u32) {
         let cam = req.camera;
         let eye = Vec3::from(cam.position);
         let rd = camera::ray(
@@ -193,19 +322,21 @@ impl<'a> Renderer<'a> {
             Vec3::from(cam.target),
             cam.fov_y,
         );
-        let (t, steps) = self.march(eye, rd);
+        let cone = (0.5 * cam.fov_y).tan() / req.height as f32;
+        let (t, steps) = self.march(eye, rd, cone);
         if req.view == View::Steps {
             let g = (steps / self.k.step_view_scale).clamp(0.0, 1.0);
-            return ([g, g, g, 1.0], steps);
+            return ([g, g, g, 1.0], steps, 0);
         }
         if t < 0.0 {
             let b = self.background(rd);
-            return ([b.x, b.y, b.z, 1.0], steps);
+            return ([b.x, b.y, b.z, 1.0], steps, 0);
         }
         let p = eye + rd * t;
         let n = self.normal(p);
         let s = self.frame.sample(p).surface;
-        let col = (s.albedo * s.ambient + self.lights(p, n, -rd, &s)).clamp(Vec3::ZERO, Vec3::ONE);
-        ([col.x, col.y, col.z, 1.0], steps)
+        let (light, shadow_steps) = self.lights(p, n, -rd, &s);
+        let col = (s.albedo * s.ambient + light).clamp(Vec3::ZERO, Vec3::ONE);
+        ([col.x, col.y, col.z, 1.0], steps, shadow_steps)
     }
 }

@@ -1,0 +1,126 @@
+//! Every acceleration keeps the picture: for each scene, the CPU twin of the accelerated
+//! shader renders the naive renderer's image within the GPU/CPU tolerance, pass by pass and
+//! all together, and takes fewer primary steps where the issue promises it.
+
+use sdfc_ir::{Accel, Options, Program};
+use sdfc_render::compare::{Difference, compare};
+use sdfc_render::{Request, View, cpu};
+
+const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../");
+
+fn program(scene: &str, accel: Accel) -> Program {
+    let loaded = sdfc_scene::load(&format!("{ROOT}{scene}")).unwrap();
+    let options = Options {
+        accel,
+        ..Default::default()
+    };
+    sdfc_ir::lower(
+        &loaded.scene,
+        &loaded.path,
+        &loaded.source,
+        &loaded.name(),
+        options,
+    )
+    .unwrap()
+}
+
+fn scenes() -> Vec<String> {
+    let mut out = vec![];
+    for dir in ["scenes", "scenes/appendix"] {
+        let mut names: Vec<String> = std::fs::read_dir(format!("{ROOT}{dir}"))
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .filter(|n| n.ends_with(".ron"))
+            .collect();
+        names.sort();
+        out.extend(names.into_iter().map(|n| format!("{dir}/{n}")));
+    }
+    out
+}
+
+/// Each acceleration alone, and the default set.
+fn variants() -> Vec<(&'static str, Accel)> {
+    let one = |f: fn(&mut Accel)| {
+        let mut a = Accel::naive();
+        f(&mut a);
+        a
+    };
+    vec![
+        ("bounds", one(|a| a.bounds = true)),
+        ("clip", one(|a| a.clip = true)),
+        ("relax", one(|a| a.relax = 1.5)),
+        ("tetra", one(|a| a.tetra = true)),
+        ("shadow", one(|a| a.shadow_exit = true)),
+        ("default", Accel::default()),
+    ]
+}
+
+/// Renders `scene` naive and with `accel` at 160x120; the difference and both mean steps.
+fn check(scene: &str, accel: Accel) -> (Difference, f64, f64) {
+    let naive = program(scene, Accel::naive());
+    let fast = program(scene, accel);
+    let req = Request {
+        width: 160,
+        height: 120,
+        camera: naive.cameras[naive.screenshot_camera].1,
+        time: 0.4,
+        view: View::Shaded,
+    };
+    let a = cpu::render(&naive, &req);
+    let b = cpu::render(&fast, &req);
+    (compare(&a.rgba, &b.rgba), a.stats.mean, b.stats.mean)
+}
+
+#[test]
+fn every_acceleration_keeps_every_scenes_picture() {
+    let mut failures = vec![];
+    for scene in scenes() {
+        for (name, accel) in variants() {
+            let (d, naive_steps, steps) = check(&scene, accel);
+            eprintln!(
+                "{scene:32} {name:8} over {:.4} mean {:.4} steps {naive_steps:.1} -> {steps:.1}",
+                d.fraction_over, d.mean
+            );
+            if !d.within_tolerance() {
+                failures.push(format!("{scene} with {name}: {d:?}"));
+            }
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "pictures changed:\n{}",
+        failures.join("\n")
+    );
+}
+
+/// The pixel cone is opt-in: it keeps the picture of bounded objects, but moves grazing hits
+/// on ground planes and repetitions too much (see docs/performance.md).
+#[test]
+fn the_pixel_cone_keeps_the_picture_of_bounded_objects() {
+    let cone = Accel {
+        cone: sdfc_ir::DEFAULT_CONE,
+        ..Default::default()
+    };
+    for scene in [
+        "scenes/task1.ron",
+        "scenes/task2.ron",
+        "scenes/appendix/exact_vs_cheap_box.ron",
+        "scenes/appendix/rounded_box.ron",
+    ] {
+        let (d, _, _) = check(scene, cone);
+        assert!(d.within_tolerance(), "{scene}: {d:?}");
+    }
+}
+
+/// Task 6's horizon keeps it above half (its rays graze an infinite field; only the pixel
+/// cone cuts that, and it changes the picture).
+#[test]
+fn the_default_accelerations_halve_the_primary_steps_of_tasks_1_to_5() {
+    for i in 1..=5 {
+        let (_, naive, fast) = check(&format!("scenes/task{i}.ron"), Accel::default());
+        assert!(
+            fast <= 0.5 * naive,
+            "task {i}: {fast:.2} mean steps accelerated vs {naive:.2} naive"
+        );
+    }
+}
