@@ -17,11 +17,23 @@ pub use program::*;
 
 /// Lowers a loaded scene with the default (optimising) options.
 pub fn compile(loaded: &sdfc_scene::Loaded) -> Result<Program, sdfc_scene::Diagnostic> {
+    compile_with(loaded, Accel::default())
+}
+
+/// Lowers a loaded scene, optimised, with the accelerations `accel`.
+pub fn compile_with(
+    loaded: &sdfc_scene::Loaded,
+    accel: Accel,
+) -> Result<Program, sdfc_scene::Diagnostic> {
+    let options = Options {
+        accel,
+        ..Options::default()
+    };
     lower(
         &loaded.scene,
         &loaded.path,
         &loaded.source,
         &loaded.name(),
-        Options::default(),
+        options,
     )
 }

@@ -2,7 +2,7 @@
 //! shader renders the naive renderer's image within the GPU/CPU tolerance, pass by pass and
 //! all together, and takes fewer primary steps where the issue promises it.
 
-use sdfc_ir::{Accel, Options, Program};
+use sdfc_ir::{Accel, Program};
 use sdfc_render::compare::{Difference, compare};
 use sdfc_render::{Request, View, cpu};
 
@@ -10,18 +10,7 @@ const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../");
 
 fn program(scene: &str, accel: Accel) -> Program {
     let loaded = sdfc_scene::load(&format!("{ROOT}{scene}")).unwrap();
-    let options = Options {
-        accel,
-        ..Default::default()
-    };
-    sdfc_ir::lower(
-        &loaded.scene,
-        &loaded.path,
-        &loaded.source,
-        &loaded.name(),
-        options,
-    )
-    .unwrap()
+    sdfc_ir::compile_with(&loaded, accel).unwrap()
 }
 
 fn scenes() -> Vec<String> {

@@ -21,18 +21,7 @@ pub fn compile_file(path: &str) -> Result<sdfc_ir::Program, Failure> {
 /// Loads and lowers a scene file with the accelerations `accel`.
 pub fn compile_with(path: &str, accel: sdfc_ir::Accel) -> Result<sdfc_ir::Program, Failure> {
     let loaded = sdfc_scene::load(path).map_err(|e| Failure::Load(Box::new(e)))?;
-    let options = sdfc_ir::Options {
-        accel,
-        ..Default::default()
-    };
-    sdfc_ir::lower(
-        &loaded.scene,
-        &loaded.path,
-        &loaded.source,
-        &loaded.name(),
-        options,
-    )
-    .map_err(|diagnostic| Failure::Scene {
+    sdfc_ir::compile_with(&loaded, accel).map_err(|diagnostic| Failure::Scene {
         path: loaded.path.clone(),
         source: loaded.source.clone(),
         diagnostic: Box::new(diagnostic),
