@@ -31,7 +31,8 @@ def scene(n):
         lines.append(
             f"        Translate(by: ({x:.3f}, {y:.3f}, {z:.3f}), child: Sphere(radius: {r:.3f})),"
         )
-    lines += ["    ]),", ")", ""]
+    # The preset camera stands about two cube sides away: see all of the far side.
+    lines += ["    ]),", f"    render: (max_distance: {4.0 * side:.0f}),", ")", ""]
     return "\n".join(lines)
 
 

@@ -19,11 +19,30 @@ fn scenes() -> Vec<String> {
 }
 
 fn compile(scene: &str, target: Target, stage: Stage) -> String {
+    compile_with(scene, target, stage, sdfc_ir::Accel::default())
+}
+
+fn compile_with(scene: &str, target: Target, stage: Stage, accel: sdfc_ir::Accel) -> String {
     let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../");
     let text = std::fs::read(format!("{root}{scene}")).unwrap();
     let loaded = sdfc_scene::from_bytes(scene, &text).unwrap();
-    let program = sdfc_ir::compile(&loaded).unwrap();
+    let program = sdfc_ir::compile_with(&loaded, accel).unwrap();
     sdfc_codegen::generate(&program, target, stage).unwrap()
+}
+
+/// The naive shaders and every acceleration at once: each prelude variant and the
+/// bounding-volume traversal reach the GLSL checks too.
+fn accel_sets() -> [sdfc_ir::Accel; 3] {
+    [
+        sdfc_ir::Accel::default(),
+        sdfc_ir::Accel::naive(),
+        sdfc_ir::Accel {
+            bounds: true,
+            relax: 1.5,
+            cone: sdfc_ir::DEFAULT_CONE,
+            ..Default::default()
+        },
+    ]
 }
 
 #[test]
@@ -77,21 +96,25 @@ fn shadertoy_host(code: &str) -> String {
 
 #[test]
 fn glsl_dialects_pass_glslang_validator() {
-    for scene in scenes() {
-        for target in [
-            Target::Glsl450,
-            Target::Glsl330,
-            Target::Glsl300es,
-            Target::Shadertoy,
-        ] {
-            let code = compile(&scene, target, Stage::Fragment);
-            let code = if target == Target::Shadertoy {
-                shadertoy_host(&code)
-            } else {
-                code
-            };
-            if let Err(e) = glslang("frag", &code, target == Target::Glsl450) {
-                panic!("{scene} {}: {e}", target.name());
+    let mut all = scenes();
+    all.push("scenes/bench/spheres_100.ron".into());
+    for scene in all {
+        for accel in accel_sets() {
+            for target in [
+                Target::Glsl450,
+                Target::Glsl330,
+                Target::Glsl300es,
+                Target::Shadertoy,
+            ] {
+                let code = compile_with(&scene, target, Stage::Fragment, accel);
+                let code = if target == Target::Shadertoy {
+                    shadertoy_host(&code)
+                } else {
+                    code
+                };
+                if let Err(e) = glslang("frag", &code, target == Target::Glsl450) {
+                    panic!("{scene} {} {accel:?}: {e}", target.name());
+                }
             }
         }
     }
