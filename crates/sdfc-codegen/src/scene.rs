@@ -472,6 +472,12 @@ impl Gen<'_> {
             Node::Lipschitz { divisor, .. } => {
                 Ex::bin(BinOp::Div, d, Ex::F(f32::from_bits(*divisor)))
             }
+            Node::Bounded { lo, hi, .. } => {
+                let (centre, half) = sdfc_ir::node::box_centre_half(*lo, *hi);
+                let v = |a: [f32; 3]| Ex::vec3(Ex::F(a[0]), Ex::F(a[1]), Ex::F(a[2]));
+                let local = Ex::bin(BinOp::Sub, p.clone(), v(centre));
+                Ex::call("max", vec![Ex::call("sd_box", vec![local, v(half)]), d])
+            }
             Node::Guard { lo, hi, pad, .. } => {
                 let v = |a: &[u32; 3]| {
                     Ex::vec3(
@@ -621,7 +627,9 @@ impl Gen<'_> {
         let mut b = Body::new();
         let mut boxes = 0;
         for &c in children {
-            let Some((box_distance, block)) = self.bounded_block(c, &p, &best, own_def) else {
+            let box_var = format!("b{boxes}");
+            let Some((box_distance, block)) = self.bounded_block(c, &p, &best, &box_var, own_def)
+            else {
                 let d = self.dist(&mut b, c, &p, own_def);
                 b.stmts.push(St::Assign {
                     name: best.clone(),
@@ -631,8 +639,14 @@ impl Gen<'_> {
             };
             boxes += 1;
             body.append(&mut b.stmts);
+            body.push(St::Let {
+                name: box_var.clone(),
+                ty: Ty::F32,
+                value: box_distance,
+                comment: None,
+            });
             body.push(St::IfLess {
-                lhs: box_distance,
+                lhs: Ex::var(&box_var),
                 rhs: Ex::var(&best),
                 then: block,
                 otherwise: vec![],
@@ -659,12 +673,14 @@ impl Gen<'_> {
     }
 
     /// For a bounded child: the distance to its box, and the block that lowers `best` to
-    /// the child's distance.
+    /// the child's distance, counted as at least the box distance `box_var` (which keeps the
+    /// field 1-Lipschitz, so skipping a far box changes nothing).
     fn bounded_block(
         &self,
         c: N,
         p: &Ex,
         best: &str,
+        box_var: &str,
         own_def: Option<usize>,
     ) -> Option<(Ex, Vec<St>)> {
         let Node::Bounded { lo, hi, child } = *self.p.graph.node(c) else {
@@ -680,12 +696,22 @@ impl Gen<'_> {
         let mut inner = Body::new();
         let value = match self.p.graph.node(child) {
             Node::Union(ic) => {
+                // min(best, max(b, u)) = max(b, min(best, u)) when b < best.
                 let name = self.bounded_union(child, ic, own_def);
-                Ex::call(name, vec![p.clone(), Ex::var(best)])
+                Ex::call(
+                    "max",
+                    vec![
+                        Ex::var(box_var),
+                        Ex::call(name, vec![p.clone(), Ex::var(best)]),
+                    ],
+                )
             }
             _ => {
                 let d = self.dist(&mut inner, child, p, own_def);
-                Ex::call("min", vec![Ex::var(best), d])
+                Ex::call(
+                    "min",
+                    vec![Ex::var(best), Ex::call("max", vec![Ex::var(box_var), d])],
+                )
             }
         };
         inner.stmts.push(St::Assign {

@@ -136,10 +136,11 @@ impl<'a> Frame<'a> {
         for &c in children {
             d = match *self.program.graph.node(c) {
                 Node::Bounded { .. } => {
-                    if box_of(c).is_some_and(|b| b >= d) {
+                    let b = box_of(c).unwrap_or(f32::NEG_INFINITY);
+                    if b >= d {
                         continue;
                     }
-                    self.bounded_below(c, p, d)
+                    self.bounded_below(c, p, d, b)
                 }
                 _ => d.min(self.distance_of(c, p)),
             };
@@ -147,12 +148,15 @@ impl<'a> Frame<'a> {
         d
     }
 
-    /// `min(best, child)` of a bounded node whose box is nearer than `best`.
-    fn bounded_below(&self, c: N, p: Vec3, d: f32) -> f32 {
+    /// `min(best, max(b, child))` of a bounded node whose box distance `b` is below `best`.
+    /// The child counts as at least its box distance, which keeps the field 1-Lipschitz:
+    /// skipping a far box then changes nothing (`max(b, child) >= b >= best`).
+    fn bounded_below(&self, c: N, p: Vec3, d: f32, b: f32) -> f32 {
         match *self.program.graph.node(c) {
             Node::Bounded { child, .. } => match self.program.graph.node(child) {
-                Node::Union(inner) => self.union_below(inner, p, d),
-                _ => d.min(self.distance_of(child, p)),
+                // min(d, max(b, u)) = max(b, min(d, u)) when b < d.
+                Node::Union(inner) => self.union_below(inner, p, d).max(b),
+                _ => d.min(self.distance_of(child, p).max(b)),
             },
             _ => d.min(self.distance_of(c, p)),
         }
@@ -292,6 +296,10 @@ impl<'a> Frame<'a> {
             Node::Round { r, .. } => d - self.e(r),
             Node::Onion { t, .. } => d.abs() - self.e(t),
             Node::Lipschitz { divisor, .. } => d / f32::from_bits(divisor),
+            Node::Bounded { lo, hi, .. } => {
+                let (centre, half) = crate::node::box_centre_half(lo, hi);
+                d.max(sd_box(p - Vec3::from(centre), Vec3::from(half)))
+            }
             Node::Guard { lo, hi, pad, .. } => {
                 let (lo, hi) = (
                     Vec3::from(lo.map(f32::from_bits)),

@@ -86,15 +86,23 @@ fn scene_text(root: &str) -> String {
     )
 }
 
-/// The scene compiled, or None when the compiler rejects it with a diagnostic.
+/// The scene compiled with the bounding-volume hierarchy (opt-in, so random scenes exercise
+/// it), or None when the compiler rejects it with a diagnostic.
 fn compile(src: &str, optimize: bool) -> Option<Program> {
+    compile_with(
+        src,
+        optimize,
+        sdfc_ir::Accel {
+            bounds: true,
+            ..Default::default()
+        },
+    )
+}
+
+/// The scene compiled with `accel`.
+fn compile_with(src: &str, optimize: bool, accel: sdfc_ir::Accel) -> Option<Program> {
     let scene = sdfc_scene::parse_str(src)
         .unwrap_or_else(|e| panic!("generated scene does not parse: {e:?}\n{src}"));
-    // The hierarchy is opt-in; random scenes exercise it on both renderers.
-    let accel = sdfc_ir::Accel {
-        bounds: true,
-        ..Default::default()
-    };
     sdfc_ir::lower(
         &scene,
         "random.ron",
@@ -121,14 +129,19 @@ proptest! {
                 panic!("{}: {e}\n{src}", target.name());
             }
         }
-        let plain = compile(&src, false).expect("the unoptimised scene compiles too");
-        let (f, g) = (Frame::new(&p, 0.3), Frame::new(&plain, 0.3));
+        // Folding is exact; the hierarchy's boxes depend on the graph, so it is compared off.
+        let flat = compile_with(&src, true, sdfc_ir::Accel::default()).expect("compiles");
+        let plain = compile_with(&src, false, sdfc_ir::Accel::default()).expect("the unoptimised scene compiles too");
+        let (f, g, h) = (Frame::new(&p, 0.3), Frame::new(&plain, 0.3), Frame::new(&flat, 0.3));
         for w in pts.windows(2) {
             let (a, b) = (f.distance(w[0]), f.distance(w[1]));
             prop_assert!(a.is_finite() && b.is_finite(), "{src}");
             prop_assert!((a - b).abs() <= (w[0] - w[1]).length() * 1.001 + 1e-3, "Lipschitz: {src}");
-            let u = g.distance(w[0]);
-            prop_assert!((a - u).abs() <= 1e-3 * (1.0 + a.abs()), "folding changed {a} to {u}: {src}");
+            // The hierarchy only raises the bound towards the true distance, never above the
+            // flat union where that is exact, and keeps its sign.
+            let (u, v) = (g.distance(w[0]), h.distance(w[0]));
+            prop_assert!((v - u).abs() <= 1e-3 * (1.0 + v.abs()), "folding changed {v} to {u}: {src}");
+            prop_assert!(a >= v - 1e-4 * (1.0 + v.abs()) && (a < 0.0) == (v < 0.0), "hierarchy {a} vs flat {v}: {src}");
         }
     }
 }

@@ -19,12 +19,30 @@ const MIN_COST: u32 = 2;
 /// Rebuilds `program`'s graph with bounding volumes in every union.
 pub fn apply(program: &mut Program) {
     let old = std::mem::take(&mut program.graph);
+    // A distance texture reads its definition's values, not just a bound: keep those exact.
+    let mut exact = std::collections::HashSet::new();
+    let mut stack: Vec<N> = program
+        .materials
+        .iter()
+        .filter_map(|m| match m.texture {
+            Some(crate::program::Texture::DistanceBands { def, .. }) => {
+                program.defs.get(def).map(|d| d.node)
+            }
+            _ => None,
+        })
+        .collect();
+    while let Some(n) = stack.pop() {
+        if exact.insert(n) {
+            stack.extend(old.node(n).children());
+        }
+    }
     let mut pass = Pass {
         old: &old,
         pool: &program.pool,
         new: Graph::default(),
         map: HashMap::new(),
         cost: HashMap::new(),
+        exact,
     };
     let root = pass.node(program.root);
     for d in &mut program.defs {
@@ -46,6 +64,8 @@ struct Pass<'a> {
     new: Graph,
     map: HashMap<N, N>,
     cost: HashMap<N, u32>,
+    /// Old nodes whose values textures read, left without boxes.
+    exact: std::collections::HashSet<N>,
 }
 
 /// A union child with its box and centre, ready to be grouped.
@@ -70,7 +90,7 @@ impl Pass<'_> {
         let node = self.old.node(n).clone();
         let kids: Vec<N> = node.children().into_iter().map(|c| self.node(c)).collect();
         let rebuilt = match node {
-            Node::Union(_) if kids.len() > 1 => self.union(kids),
+            Node::Union(_) if kids.len() > 1 && !self.exact.contains(&n) => self.union(kids),
             other => other.with_children(kids),
         };
         let m = self.new.intern(rebuilt);
