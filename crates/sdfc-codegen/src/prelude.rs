@@ -95,11 +95,7 @@ pub fn identifiers(code: &str) -> BTreeSet<&str> {
 /// The variant tags an acceleration set selects: one of each pair.
 pub fn tags(accel: &sdfc_ir::Accel) -> [&'static str; 3] {
     [
-        if accel.clip || accel.cone > 0.0 || accel.relax > 1.0 {
-            "fast"
-        } else {
-            "naive"
-        },
+        if accel.fast_march() { "fast" } else { "naive" },
         if accel.tetra { "tetra" } else { "central" },
         if accel.shadow_exit { "exit" } else { "full" },
     ]

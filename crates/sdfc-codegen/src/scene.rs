@@ -796,17 +796,12 @@ impl Gen<'_> {
 
     /// `scene_span(ro, rd)`: where a ray is inside the scene's bound.
     fn span_function(&self) -> Function {
-        let (lo, hi) = self.p.clip_box();
         let v = |a: [f32; 3]| Ex::vec3(Ex::F(a[0]), Ex::F(a[1]), Ex::F(a[2]));
-        let value = if self.p.accel.clip && self.p.clip_is_empty() {
-            Ex::call("empty_span", vec![])
-        } else if self.p.accel.clip {
-            Ex::call("box_span", vec![Ex::var("ro"), Ex::var("rd"), v(lo), v(hi)])
-        } else {
-            Ex::call(
-                "box_span",
-                vec![Ex::var("ro"), Ex::var("rd"), v([-1e18; 3]), v([1e18; 3])],
-            )
+        let value = match self.p.span_box() {
+            None => Ex::call("empty_span", vec![]),
+            Some((lo, hi)) => {
+                Ex::call("box_span", vec![Ex::var("ro"), Ex::var("rd"), v(lo), v(hi)])
+            }
         };
         Function {
             doc: vec![

@@ -79,6 +79,11 @@ impl Accel {
     pub fn any(&self) -> bool {
         *self != Accel::naive()
     }
+
+    /// Whether rays march with the prelude's `@fast` variant (span, planes, relaxation, cone).
+    pub fn fast_march(&self) -> bool {
+        self.clip || self.cone > 0.0 || self.relax > 1.0
+    }
 }
 
 /// The default set: ray clipping with exact planes, tetrahedral normals and shadow-ray exits.
@@ -99,6 +104,18 @@ impl Default for Accel {
 }
 
 impl Program {
+    /// The box `scene_span` clips rays to: `None` when nothing but planes is left to march,
+    /// everything (±1e18) when clipping is off.
+    pub fn span_box(&self) -> Option<([f32; 3], [f32; 3])> {
+        if !self.accel.clip {
+            Some(([-1e18; 3], [1e18; 3]))
+        } else if self.clip_is_empty() {
+            None
+        } else {
+            Some(self.clip_box())
+        }
+    }
+
     /// Whether nothing but planes is left to march (the clip box is empty).
     pub fn clip_is_empty(&self) -> bool {
         (0..3).any(|i| self.clip.lo[i] > self.clip.hi[i])

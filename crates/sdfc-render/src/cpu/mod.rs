@@ -14,11 +14,7 @@ use crate::{Image, Request, StepStats, View, camera};
 /// Renders `req` on the CPU.
 pub fn render(program: &Program, req: &Request) -> Image {
     let start = std::time::Instant::now();
-    let r = Renderer {
-        program,
-        frame: Frame::new(program, req.time),
-        k: program.march_constants(),
-    };
+    let r = Renderer::new(program, req.time);
     let (w, h) = (req.width as usize, req.height as usize);
     let pixels: Vec<([f32; 4], f32, u32)> = (0..w * h)
         .into_par_iter()
@@ -43,16 +39,13 @@ pub fn render(program: &Program, req: &Request) -> Image {
     }
 }
 
-/// Whether the program marches with the prelude's `@fast` variant.
-pub fn fast(a: &sdfc_ir::Accel) -> bool {
-    a.clip || a.cone > 0.0 || a.relax > 1.0
-}
-
 /// The per-pixel pipeline, one definition of each formula.
 pub struct Renderer<'a> {
     program: &'a Program,
     frame: Frame<'a>,
     k: MarchConstants,
+    /// `Program::span_box`, read by every ray and shadow ray.
+    span_box: Option<([f32; 3], [f32; 3])>,
 }
 
 impl<'a> Renderer<'a> {
@@ -62,6 +55,7 @@ impl<'a> Renderer<'a> {
             program,
             frame: Frame::new(program, time),
             k: program.march_constants(),
+            span_box: program.span_box(),
         }
     }
 
@@ -75,7 +69,7 @@ impl<'a> Renderer<'a> {
     pub fn march(&self, ro: Vec3, rd: Vec3, cone: f32) -> (f32, f32) {
         let s = self.program.settings;
         let a = self.program.accel;
-        if crate::cpu::fast(&a) {
+        if a.fast_march() {
             return self.march_fast(ro, rd, a.cone * cone);
         }
         let mut t = 0.0f32;
@@ -92,15 +86,10 @@ impl<'a> Renderer<'a> {
         (-1.0, s.max_steps as f32)
     }
 
-    /// The prelude's `box_span` over the scene's clip box.
+    /// The prelude's `scene_span`: `box_span` over the program's span box.
     pub fn span(&self, ro: Vec3, rd: Vec3) -> (f32, f32) {
-        if self.program.accel.clip && self.program.clip_is_empty() {
+        let Some((lo, hi)) = self.span_box else {
             return (1.0, 0.0);
-        }
-        let (lo, hi) = if self.program.accel.clip {
-            self.program.clip_box()
-        } else {
-            ([-1e18; 3], [1e18; 3])
         };
         let mut span = (0.0f32, self.program.settings.max_distance);
         for i in 0..3 {
