@@ -30,7 +30,7 @@ pub enum Command {
         /// The shader stage.
         #[arg(long, value_enum, default_value = "fragment")]
         stage: StageArg,
-        /// Write to this file instead of standard output.
+        /// Write to this file instead of standard output (`-` is standard output).
         #[arg(short, long)]
         output: Option<String>,
         #[command(flatten)]
@@ -46,16 +46,20 @@ pub enum Command {
         /// Also print the albedo: each line is `distance r g b`.
         #[arg(long)]
         albedo: bool,
-        /// One point's x y z; without it, points are read from standard input, one per line.
-        #[arg(num_args = 3, value_names = ["X", "Y", "Z"], allow_negative_numbers = true)]
-        point: Vec<f32>,
+        /// One point, `X Y Z` or `X,Y,Z`; without it, points are read from standard input,
+        /// one per line, in either form.
+        #[arg(num_args = 1..=3, value_name = "X Y Z", allow_negative_numbers = true)]
+        point: Vec<String>,
     },
 
-    /// Render a scene to PNG, on the GPU when there is one, else on the CPU.
+    /// Render a scene to PNG or JPEG (or an animation), on the GPU when there is one, else on
+    /// the CPU.
     Render {
         /// The scene file.
         file: String,
-        /// The PNG to write.
+        /// The image to write, in the format its extension names: `.png`, `.jpg`/`.jpeg` or
+        /// `.gif`; `-` writes PNG to standard output. An animation (`--time-range`,
+        /// `--orbit`) goes to `FOLDER/` (numbered PNGs), `.gif` or `.png` (APNG).
         #[arg(short, long)]
         output: String,
         /// Image width in pixels.
@@ -67,10 +71,10 @@ pub enum Command {
         /// A named camera (default: the scene's screenshot camera).
         #[arg(long, conflicts_with = "camera_position")]
         camera: Option<String>,
-        /// Eye position `X,Y,Z` (instead of a named camera).
+        /// Eye position `X,Y,Z` or `"X Y Z"` (instead of a named camera).
         #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
         camera_position: Option<String>,
-        /// Point looked at `X,Y,Z` (default: the screenshot camera's target).
+        /// Point looked at, `X,Y,Z` or `"X Y Z"` (default: the screenshot camera's target).
         #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
         camera_target: Option<String>,
         /// Vertical field of view in degrees (default: the camera's).
@@ -82,6 +86,28 @@ pub enum Command {
         /// Shaded image or step-count view.
         #[arg(long, value_enum, default_value = "shaded")]
         view: ViewArg,
+        /// The step view's white: this many steps (default: the frame's maximum).
+        #[arg(long, value_name = "N")]
+        step_scale: Option<f32>,
+        /// Render an animation over scene time `START:END` (END excluded, so it loops),
+        /// at `--fps` frames per second.
+        #[arg(long, value_name = "START:END", allow_hyphen_values = true)]
+        time_range: Option<String>,
+        /// Frames per second of an animation.
+        #[arg(long, value_name = "N", default_value_t = 24)]
+        fps: u32,
+        /// A turntable: the camera circles its target once over the animation (without
+        /// `--time-range`, in `--frames` frames at `--time`).
+        #[arg(long)]
+        orbit: bool,
+        /// Frames of an `--orbit` turn without `--time-range`.
+        #[arg(
+            long,
+            value_name = "N",
+            requires = "orbit",
+            conflicts_with = "time_range"
+        )]
+        frames: Option<usize>,
         /// Where to render.
         #[arg(long, value_enum, default_value = "auto")]
         device: DeviceArg,
@@ -131,9 +157,9 @@ pub enum Command {
         /// Output folder.
         #[arg(long, default_value = "out")]
         out: String,
-        /// Folder holding task1.ron ... task6.ron.
-        #[arg(long, default_value = "scenes")]
-        scenes: String,
+        /// Folder holding task1.ron ... task6.ron (default: the copies built into sdfc).
+        #[arg(long, value_name = "DIR")]
+        scenes: Option<String>,
         /// Image width in pixels.
         #[arg(long, default_value_t = 640)]
         width: u32,
@@ -216,7 +242,7 @@ pub const DEFAULT_RELAX: f32 = 1.5;
 pub enum ViewArg {
     /// Lit surfaces and sky.
     Shaded,
-    /// Steps per pixel: black fewest, white most.
+    /// Steps per pixel: black none, white the frame's maximum (or `--step-scale`).
     Steps,
 }
 

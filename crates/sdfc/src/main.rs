@@ -3,9 +3,13 @@
 mod bench;
 mod cli;
 mod diagnostics;
+mod images;
 mod output;
+mod point;
+mod progress;
 mod render;
 mod run;
+mod scenes;
 mod zip;
 
 use std::process::ExitCode;

@@ -5,14 +5,29 @@ use std::io::Write;
 
 use crate::diagnostics::Failure;
 
-/// Writes `text` to `path` (through a temporary file renamed into place) or to stdout.
+/// Whether `-o PATH` means standard output: no path, or `-`.
+pub fn is_stdout(path: Option<&str>) -> bool {
+    matches!(path, None | Some("-"))
+}
+
+/// Writes `text` to `path` (through a temporary file renamed into place) or, for no path or
+/// `-`, to stdout.
 pub fn write(path: Option<&str>, text: &str) -> Result<(), Failure> {
-    let Some(path) = path else {
-        let mut out = std::io::stdout().lock();
-        return out
-            .write_all(text.as_bytes())
-            .and_then(|_| out.flush())
-            .map_err(|e| Failure::Plain(format!("cannot write to standard output: {e}")));
+    write_bytes(path, text.as_bytes())
+}
+
+/// Writes `bytes` to `path` (through a temporary file renamed into place) or, for no path or
+/// `-`, to stdout.
+pub fn write_bytes(path: Option<&str>, bytes: &[u8]) -> Result<(), Failure> {
+    let path = match path {
+        Some(p) if !is_stdout(path) => p,
+        _ => {
+            let mut out = std::io::stdout().lock();
+            return out
+                .write_all(bytes)
+                .and_then(|_| out.flush())
+                .map_err(|e| Failure::Plain(format!("cannot write to standard output: {e}")));
+        }
     };
     let target = std::path::Path::new(path);
     let dir = target
@@ -23,7 +38,7 @@ pub fn write(path: Option<&str>, text: &str) -> Result<(), Failure> {
         .file_name()
         .ok_or_else(|| Failure::Plain(format!("cannot write `{path}`: not a file path")))?;
     let tmp = dir.join(format!(".{}.sdfc-tmp", name.to_string_lossy()));
-    let result = std::fs::write(&tmp, text).and_then(|_| std::fs::rename(&tmp, target));
+    let result = std::fs::write(&tmp, bytes).and_then(|_| std::fs::rename(&tmp, target));
     if let Err(e) = result {
         let _ = std::fs::remove_file(&tmp);
         return Err(Failure::Plain(format!("cannot write `{path}`: {e}")));

@@ -4,6 +4,8 @@ use sdfc_ir::{Camera, Program};
 use sdfc_render::gpu::{Gpu, ShaderPath};
 use sdfc_render::{Image, Request, View};
 
+use rayon::prelude::*;
+
 use crate::cli::{DeviceArg, RenderTargetArg, ViewArg};
 use crate::diagnostics::Failure;
 
@@ -43,31 +45,36 @@ impl Device {
         }
     }
 
-    /// Renders one image of `program`.
+    /// Builds what renders `program`: the GPU pipelines (slow for large scenes on a software
+    /// adapter, so it reports progress after a second), or the CPU renderer.
+    pub fn prepare<'a>(
+        &'a self,
+        program: &'a Program,
+        path: ShaderPath,
+    ) -> Result<Prepared<'a>, Failure> {
+        match self {
+            Device::Gpu(gpu) => {
+                let why = gpu.is_software().then_some(
+                    "a software adapter compiles the shader on the CPU, longer for larger scenes",
+                );
+                let p = crate::progress::stage("building the GPU pipelines", why, || {
+                    gpu.prepare(program, path)
+                })
+                .map_err(|e| Failure::Plain(e.to_string()))?;
+                Ok(Prepared::Gpu(Box::new(p), gpu.describe()))
+            }
+            Device::Cpu => Ok(Prepared::Cpu(program)),
+        }
+    }
+
+    /// Renders one shaded image of `program`.
     pub fn render(
         &self,
         program: &Program,
         req: &Request,
         path: ShaderPath,
     ) -> Result<Image, Failure> {
-        let fail = |e: sdfc_render::RenderError| Failure::Plain(e.to_string());
-        match self {
-            Device::Gpu(gpu) => gpu
-                .prepare(program, path)
-                .and_then(|p| p.render(req))
-                .map_err(fail),
-            Device::Cpu => {
-                let max = 16384;
-                if req.width == 0 || req.height == 0 || req.width > max || req.height > max {
-                    return Err(fail(sdfc_render::RenderError::Size {
-                        width: req.width,
-                        height: req.height,
-                        max,
-                    }));
-                }
-                Ok(sdfc_render::cpu::render(program, req))
-            }
-        }
+        Ok(self.prepare(program, path)?.frame(req, None)?.0)
     }
 }
 
@@ -75,17 +82,13 @@ fn rayon_threads() -> usize {
     std::thread::available_parallelism().map_or(1, |n| n.get())
 }
 
-/// Parses `X,Y,Z`.
+/// Parses a point flag: `X,Y,Z` or `"X Y Z"`.
 pub fn parse_point(flag: &str, text: &str) -> Result<[f32; 3], Failure> {
-    let parts: Vec<Result<f32, _>> = text.split(',').map(|s| s.trim().parse::<f32>()).collect();
-    match parts.as_slice() {
-        [Ok(x), Ok(y), Ok(z)] if x.is_finite() && y.is_finite() && z.is_finite() => {
-            Ok([*x, *y, *z])
-        }
-        _ => Err(Failure::Plain(format!(
-            "{flag} expects three finite numbers `X,Y,Z`, found `{text}`"
-        ))),
-    }
+    crate::point::parse(text).map_err(|(col, why)| {
+        Failure::Plain(format!(
+            "{flag} expects three finite numbers `X,Y,Z`, found `{text}` ({why} at column {col})"
+        ))
+    })
 }
 
 /// The camera the flags ask for.
@@ -154,5 +157,178 @@ pub fn summary(what: &str, img: &Image) -> String {
         img.device,
         img.stats.mean,
         img.stats.max
+    )
+}
+
+/// A scene ready to render frame after frame.
+pub enum Prepared<'a> {
+    /// GPU pipelines, and the adapter's description.
+    Gpu(Box<sdfc_render::gpu::Prepared<'a>>, String),
+    /// The CPU renderer.
+    Cpu(&'a Program),
+}
+
+/// The largest side the CPU renderer accepts.
+const CPU_MAX_SIDE: u32 = 16384;
+
+impl Prepared<'_> {
+    /// Renders `req`; a step view is drawn here from the per-pixel step counts with white at
+    /// `step_scale` steps, or at the frame's maximum, and the scale used is returned.
+    pub fn frame(
+        &self,
+        req: &Request,
+        step_scale: Option<f32>,
+    ) -> Result<(Image, Option<f32>), Failure> {
+        let fail = |e: sdfc_render::RenderError| Failure::Plain(e.to_string());
+        if let Prepared::Cpu(_) = self
+            && (req.width == 0
+                || req.height == 0
+                || req.width > CPU_MAX_SIDE
+                || req.height > CPU_MAX_SIDE)
+        {
+            return Err(fail(sdfc_render::RenderError::Size {
+                width: req.width,
+                height: req.height,
+                max: CPU_MAX_SIDE,
+            }));
+        }
+        if req.view == View::Shaded {
+            let img = match self {
+                Prepared::Gpu(p, _) => p.render(req).map_err(fail)?,
+                Prepared::Cpu(program) => sdfc_render::cpu::render(program, req),
+            };
+            return Ok((img, None));
+        }
+        let start = std::time::Instant::now();
+        let (counts, device) = match self {
+            Prepared::Gpu(p, device) => (p.step_counts(req).map_err(fail)?, device.clone()),
+            Prepared::Cpu(program) => {
+                let r = sdfc_render::cpu::Renderer::new(program, req.time);
+                let w = req.width as usize;
+                let counts: Vec<f32> = (0..w * req.height as usize)
+                    .into_par_iter()
+                    .map(|i| {
+                        let frag = glam::Vec2::new((i % w) as f32 + 0.5, (i / w) as f32 + 0.5);
+                        r.shade_pixel(frag, req).1
+                    })
+                    .collect();
+                let device = format!("CPU renderer ({} threads)", rayon::current_num_threads());
+                (counts, device)
+            }
+        };
+        let seconds = start.elapsed().as_secs_f64();
+        let stats = sdfc_render::StepStats::of(&counts);
+        let scale = step_scale.unwrap_or(stats.max.max(1) as f32);
+        Ok((
+            Image {
+                width: req.width,
+                height: req.height,
+                rgba: step_grey(&counts, scale),
+                stats,
+                device,
+                seconds,
+            },
+            Some(scale),
+        ))
+    }
+}
+
+/// Step counts as grey RGBA: black for none, white from `scale` steps up.
+pub fn step_grey(counts: &[f32], scale: f32) -> Vec<u8> {
+    counts
+        .iter()
+        .flat_map(|&n| {
+            let g = ((n / scale).clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+            [g, g, g, 255]
+        })
+        .collect()
+}
+
+/// The most frames one animation may have (they are held in memory until written).
+pub const MAX_FRAMES: usize = 10_000;
+
+/// The frames' times of an animation, or `None` for a still image: `--time-range START:END`
+/// at `fps` (END excluded, so a loop does not repeat its first frame), else with `--orbit`
+/// `frames` frames (36 by default) at `time`.
+pub fn times(
+    time: f32,
+    range: Option<&str>,
+    fps: u32,
+    orbit: bool,
+    frames: Option<usize>,
+) -> Result<Option<Vec<f32>>, Failure> {
+    let plain = |m: String| Err(Failure::Plain(m));
+    if !(1..=1000).contains(&fps) {
+        return plain(format!("--fps must be from 1 to 1000, found {fps}"));
+    }
+    let n = match (range, frames) {
+        (Some(r), _) => {
+            let parse = |s: &str| s.trim().parse::<f32>().ok().filter(|v| v.is_finite());
+            let Some((a, b)) = r
+                .split_once(':')
+                .and_then(|(a, b)| Some((parse(a)?, parse(b)?)))
+            else {
+                return plain(format!(
+                    "--time-range expects `START:END` in seconds, such as `0:2.5`, found `{r}`"
+                ));
+            };
+            if b <= a {
+                return plain(format!("--time-range `{r}`: END must be after START"));
+            }
+            let n = ((b - a) as f64 * fps as f64).round().max(1.0);
+            if n > MAX_FRAMES as f64 {
+                return plain(format!(
+                    "--time-range `{r}` at {fps} fps is {n} frames; the limit is {MAX_FRAMES}"
+                ));
+            }
+            return Ok(Some(
+                (0..n as usize).map(|k| a + k as f32 / fps as f32).collect(),
+            ));
+        }
+        (None, Some(n)) => n,
+        (None, None) if orbit => 36,
+        (None, None) => return Ok(None),
+    };
+    if !(1..=MAX_FRAMES).contains(&n) {
+        return plain(format!(
+            "--frames must be from 1 to {MAX_FRAMES}, found {n}"
+        ));
+    }
+    Ok(Some(vec![time; n]))
+}
+
+/// `cam` moved `k / n` of a turn around its target, about the vertical axis.
+pub fn orbit(cam: Camera, k: usize, n: usize) -> Camera {
+    let angle = std::f32::consts::TAU * k as f32 / n.max(1) as f32;
+    let (s, c) = angle.sin_cos();
+    let t = glam::Vec3::from(cam.target);
+    let d = glam::Vec3::from(cam.position) - t;
+    let p = t + glam::Vec3::new(d.x * c + d.z * s, d.y, d.z * c - d.x * s);
+    Camera {
+        position: p.into(),
+        ..cam
+    }
+}
+
+/// Says on stderr which step count the step view drew as white.
+pub fn report_step_scale(scale: f32, given: bool, default: &str) {
+    if given {
+        eprintln!("sdfc: step view: white is {scale} steps (--step-scale)");
+    } else {
+        eprintln!("sdfc: step view: white is {scale} steps ({default}; --step-scale N sets it)");
+    }
+}
+
+/// The one-line report of an animation.
+pub fn animation_summary(what: &str, frames: &[Image], fps: u32) -> String {
+    let n = frames.len().max(1) as f64;
+    let (w, h) = frames.first().map_or((0, 0), |f| (f.width, f.height));
+    format!(
+        "{what}: {} frames of {w}x{h} at {fps} fps, {:.1} ms per frame on {}; steps per pixel: mean {:.1}, max {}",
+        frames.len(),
+        frames.iter().map(|f| f.seconds).sum::<f64>() * 1e3 / n,
+        frames.first().map_or("", |f| f.device.as_str()),
+        frames.iter().map(|f| f.stats.mean).sum::<f64>() / n,
+        frames.iter().map(|f| f.stats.max).max().unwrap_or(0),
     )
 }

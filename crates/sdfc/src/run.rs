@@ -1,6 +1,6 @@
 //! What each subcommand does.
 
-use std::io::BufRead;
+use std::io::{BufRead, Write};
 
 use glam::Vec3;
 use sdfc_ir::eval::Frame;
@@ -11,6 +11,7 @@ use sdfc_render::{Request, View};
 use crate::cli::{Cli, Command};
 use crate::diagnostics::Failure;
 use crate::output;
+use crate::progress;
 use crate::render;
 
 /// Loads and lowers a scene file with the default accelerations.
@@ -98,37 +99,42 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
                     format!("{d}")
                 }
             };
-            if point.len() == 3 {
-                return output::write(
-                    None,
-                    &format!("{}\n", line(Vec3::new(point[0], point[1], point[2]))),
-                );
+            if !point.is_empty() {
+                let text = point.join(" ");
+                let p = crate::point::parse(&text).map_err(|(_, why)| {
+                    Failure::Plain(format!("the point `{text}`: {why}"))
+                })?;
+                return output::write(None, &format!("{}\n", line(Vec3::from(p))));
             }
-            let stdin = std::io::stdin();
-            let mut out = String::new();
-            for (i, l) in stdin.lock().lines().enumerate() {
+            // Each result is printed as soon as it is computed, so a bad line costs only its
+            // own result, and a pipe sees results as they come.
+            let mut out = std::io::stdout().lock();
+            let (mut bad, mut points) = (0usize, 0usize);
+            for (i, l) in std::io::stdin().lock().lines().enumerate() {
                 let l =
                     l.map_err(|e| Failure::Plain(format!("cannot read standard input: {e}")))?;
                 if l.trim().is_empty() {
                     continue;
                 }
-                let nums: Result<Vec<f32>, _> =
-                    l.split_whitespace().map(str::parse::<f32>).collect();
-                match nums {
-                    Ok(v) if v.len() == 3 && v.iter().all(|x| x.is_finite()) => {
-                        out.push_str(&line(Vec3::new(v[0], v[1], v[2])));
-                        out.push('\n');
-                    }
-                    _ => {
-                        return Err(Failure::Plain(format!(
-                            "<stdin>:{}:1: expected three finite numbers `x y z`, found {:?}",
-                            i + 1,
-                            l
-                        )));
+                points += 1;
+                match crate::point::parse(&l) {
+                    Ok(p) => writeln!(out, "{}", line(Vec3::from(p)))
+                        .and_then(|_| out.flush())
+                        .map_err(|e| {
+                            Failure::Plain(format!("cannot write to standard output: {e}"))
+                        })?,
+                    Err((col, why)) => {
+                        bad += 1;
+                        Failure::Plain(format!("<stdin>:{}:{col}: {why}", i + 1)).report();
                     }
                 }
             }
-            output::write(None, &out)
+            if bad > 0 {
+                return Err(Failure::Plain(format!(
+                    "{bad} of {points} input lines are not points `x y z` and have no result"
+                )));
+            }
+            Ok(())
         }
         Command::Render {
             file,
@@ -141,6 +147,11 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             fov,
             time,
             view,
+            step_scale,
+            time_range,
+            fps,
+            orbit,
+            frames,
             device,
             target,
             accel,
@@ -150,8 +161,24 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
                     "--time must be a finite number, found {time}"
                 )));
             }
+            if let Some(s) = step_scale {
+                if !(s.is_finite() && s > 0.0) {
+                    return Err(Failure::Plain(format!(
+                        "--step-scale must be a positive number of steps, found {s}"
+                    )));
+                }
+                if !matches!(view, crate::cli::ViewArg::Steps) {
+                    return Err(Failure::Plain(
+                        "--step-scale sets the step view's white; add --view steps".into(),
+                    ));
+                }
+            }
+            // Everything the flags can get wrong is checked before the (possibly slow) render.
+            let times = render::times(time, time_range.as_deref(), fps, orbit, frames)?;
+            let dest = crate::images::destination(&output, times.is_some())?;
             let accel = accel.resolve().map_err(Failure::Plain)?;
-            let program = compile_with(&file, accel)?;
+            let program =
+                progress::stage("compiling the scene", None, || compile_with(&file, accel))?;
             let cam = render::camera(
                 &program,
                 camera.as_deref(),
@@ -159,17 +186,54 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
                 camera_target.as_deref(),
                 fov,
             )?;
-            let req = Request {
-                width,
-                height,
-                camera: cam,
-                time,
-                view: render::view(view),
-            };
             let dev = render::Device::open(device)?;
-            let img = dev.render(&program, &req, render::shader(target))?;
-            sdfc_render::png::write(&img, &output).map_err(|e| Failure::Plain(e.to_string()))?;
-            eprintln!("{}", render::summary(&output, &img));
+            let prepared = dev.prepare(&program, render::shader(target))?;
+            let view = render::view(view);
+            let shown = if output == "-" { "<stdout>" } else { output.as_str() };
+            let Some(times) = times else {
+                let req = Request {
+                    width,
+                    height,
+                    camera: cam,
+                    time,
+                    view,
+                };
+                let (img, scale) =
+                    progress::stage("rendering", None, || prepared.frame(&req, step_scale))?;
+                crate::images::write_still(&dest, &img)?;
+                if let Some(s) = scale {
+                    render::report_step_scale(s, step_scale.is_some(), "the frame's maximum");
+                }
+                eprintln!("{}", render::summary(shown, &img));
+                return Ok(());
+            };
+            let counter = progress::Frames::new(times.len());
+            let mut scale = step_scale;
+            let mut images = Vec::with_capacity(times.len());
+            for (k, &t) in times.iter().enumerate() {
+                let req = Request {
+                    width,
+                    height,
+                    camera: if orbit {
+                        render::orbit(cam, k, times.len())
+                    } else {
+                        cam
+                    },
+                    time: t,
+                    view,
+                };
+                // Every frame of a step view shares the first frame's scale, so the
+                // animation does not flicker.
+                let (img, used) = prepared.frame(&req, scale)?;
+                scale = scale.or(used);
+                counter.done(k, t);
+                images.push(img);
+            }
+            let what = crate::images::write_animation(&dest, &images, fps)?;
+            if let Some(s) = scale {
+                render::report_step_scale(s, step_scale.is_some(), "the first frame's maximum");
+            }
+            eprintln!("{}", render::animation_summary(&what, &images, fps));
             Ok(())
         }
         Command::Bench { files, width, height, frames, device, accel, shader } => {
@@ -203,8 +267,13 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             let dev = render::Device::open(device)?;
             let mut glsl_files = vec![];
             for i in 1..=6 {
-                let scene = format!("{scenes}/task{i}.ron");
-                let program = compile_file(&scene)?;
+                let program = match &scenes {
+                    Some(dir) => compile_file(&format!("{dir}/task{i}.ron"))?,
+                    None => {
+                        let (path, text) = crate::scenes::TASKS[i - 1];
+                        crate::scenes::compile(path, text)?
+                    }
+                };
                 let glsl = sdfc_codegen::generate(
                     &program,
                     sdfc_codegen::Target::Glsl330,
