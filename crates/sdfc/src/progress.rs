@@ -6,17 +6,26 @@ use std::io::{IsTerminal, Write};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
-/// How long work may run before it is worth a line.
-const QUIET: Duration = Duration::from_secs(1);
+/// How long work may run before it is worth a line: a second, or `SDFC_PROGRESS_AFTER_MS`
+/// milliseconds (the tests set 0 to see every stage).
+fn quiet() -> Duration {
+    std::env::var("SDFC_PROGRESS_AFTER_MS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .map_or(Duration::from_secs(1), Duration::from_millis)
+}
 
 /// Runs `work`; if it is still running after a second, prints `sdfc: LABEL...` and, when it
 /// ends, how long it took, with `why` (what makes it slow) where given.
 pub fn stage<T>(label: &str, why: Option<&str>, work: impl FnOnce() -> T) -> T {
     let start = Instant::now();
     let (done, wait) = mpsc::channel::<()>();
+    let quiet = quiet();
     std::thread::scope(|s| {
         let watchdog = s.spawn(move || {
-            if wait.recv_timeout(QUIET) == Err(mpsc::RecvTimeoutError::Timeout) {
+            let late =
+                quiet.is_zero() || wait.recv_timeout(quiet) == Err(mpsc::RecvTimeoutError::Timeout);
+            if late {
                 match why {
                     Some(why) => eprintln!("sdfc: {label}... ({why})"),
                     None => eprintln!("sdfc: {label}..."),

@@ -61,7 +61,11 @@ impl Device {
                     gpu.prepare(program, path)
                 })
                 .map_err(|e| Failure::Plain(e.to_string()))?;
-                Ok(Prepared::Gpu(Box::new(p), gpu.describe()))
+                Ok(Prepared::Gpu(
+                    Box::new(p),
+                    gpu.describe(),
+                    gpu.is_software(),
+                ))
             }
             Device::Cpu => Ok(Prepared::Cpu(program)),
         }
@@ -162,8 +166,8 @@ pub fn summary(what: &str, img: &Image) -> String {
 
 /// A scene ready to render frame after frame.
 pub enum Prepared<'a> {
-    /// GPU pipelines, and the adapter's description.
-    Gpu(Box<sdfc_render::gpu::Prepared<'a>>, String),
+    /// GPU pipelines, the adapter's description and whether it is a software one.
+    Gpu(Box<sdfc_render::gpu::Prepared<'a>>, String, bool),
     /// The CPU renderer.
     Cpu(&'a Program),
 }
@@ -172,6 +176,20 @@ pub enum Prepared<'a> {
 const CPU_MAX_SIDE: u32 = 16384;
 
 impl Prepared<'_> {
+    /// What makes a frame slow here, said when one takes over a second.
+    pub fn why_slow(&self) -> Option<&'static str> {
+        match self {
+            Prepared::Gpu(_, _, true) => Some(
+                "a software adapter runs the shader on the CPU: a warm-up draw, the picture and the step counts; for thousands of shapes `--device cpu --accel clip,tetra,shadow,bounds` is faster",
+            ),
+            Prepared::Gpu(..) => None,
+            Prepared::Cpu(program) if !program.accel.bounds => Some(
+                "every step evaluates every shape; `--accel clip,tetra,shadow,bounds` skips the far ones",
+            ),
+            Prepared::Cpu(_) => None,
+        }
+    }
+
     /// Renders `req`; a step view is drawn here from the per-pixel step counts with white at
     /// `step_scale` steps, or at the frame's maximum, and the scale used is returned.
     pub fn frame(
@@ -194,14 +212,14 @@ impl Prepared<'_> {
         }
         if req.view == View::Shaded {
             let img = match self {
-                Prepared::Gpu(p, _) => p.render(req).map_err(fail)?,
+                Prepared::Gpu(p, ..) => p.render(req).map_err(fail)?,
                 Prepared::Cpu(program) => sdfc_render::cpu::render(program, req),
             };
             return Ok((img, None));
         }
         let start = std::time::Instant::now();
         let (counts, device) = match self {
-            Prepared::Gpu(p, device) => (p.step_counts(req).map_err(fail)?, device.clone()),
+            Prepared::Gpu(p, device, _) => (p.step_counts(req).map_err(fail)?, device.clone()),
             Prepared::Cpu(program) => {
                 let r = sdfc_render::cpu::Renderer::new(program, req.time);
                 let w = req.width as usize;

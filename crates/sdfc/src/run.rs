@@ -199,7 +199,9 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
                     view,
                 };
                 let (img, scale) =
-                    progress::stage("rendering", None, || prepared.frame(&req, step_scale))?;
+                    progress::stage("rendering", prepared.why_slow(), || {
+                        prepared.frame(&req, step_scale)
+                    })?;
                 crate::images::write_still(&dest, &img)?;
                 if let Some(s) = scale {
                     render::report_step_scale(s, step_scale.is_some(), "the frame's maximum");

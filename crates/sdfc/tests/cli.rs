@@ -271,7 +271,8 @@ fn eval_prints_distances_and_albedo() {
     );
     let bad = sdfc(&["eval", "scenes/task1.ron"], Some("1 2\n"));
     assert_eq!(bad.status.code(), Some(1));
-    assert!(String::from_utf8_lossy(&bad.stderr).contains("<stdin>:1:1"));
+    // The column is where the third number should have been.
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("<stdin>:1:4"));
 }
 
 #[test]
@@ -538,4 +539,406 @@ fn acceleration_flags_change_the_shader_and_bad_ones_are_clear_errors() {
     );
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("cannot read `/nonexistent.wgsl`"));
+}
+
+// ---- Conveniences (issue 11): built-in tasks, -o -, formats, eval, progress, animation,
+// ---- the step view's scale.
+
+const REPO: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
+
+/// `sdfc args` run in folder `dir`.
+fn sdfc_in(dir: &str, args: &[&str], env: &[(&str, &str)]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_sdfc"))
+        .args(args)
+        .current_dir(dir)
+        .env("NO_COLOR", "1")
+        .envs(env.iter().copied())
+        .stdin(Stdio::null())
+        .output()
+        .expect("sdfc runs")
+}
+
+/// A fresh empty folder for one test.
+fn scratch_dir(name: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("sdfc-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.to_string_lossy().into_owned()
+}
+
+/// The devices render tests run on: the CPU renderer and the GPU (lavapipe in CI), which is
+/// left out only where a developer without one says so, and never in CI.
+fn devices() -> Vec<&'static str> {
+    let no_gpu = std::env::var("SDFC_ALLOW_NO_GPU").is_ok_and(|v| v == "1")
+        && std::env::var_os("CI").is_none();
+    if no_gpu {
+        vec!["cpu"]
+    } else {
+        vec!["cpu", "gpu"]
+    }
+}
+
+/// Asserts that `out` exited 0, and returns its stderr.
+fn ok(out: &Output, what: &str) -> String {
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(out.status.code(), Some(0), "{what}: {err}");
+    assert!(!err.contains("panicked"), "{what}: {err}");
+    err
+}
+
+/// Asserts that `out` failed with exit 1 and `needle` on stderr.
+fn fails_with(out: &Output, needle: &str, what: &str) {
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{what}: {err}");
+    assert!(err.contains(needle), "{what}: no {needle:?} in\n{err}");
+    assert!(!err.contains("panicked"), "{what}: {err}");
+}
+
+/// `sdfc render SCENE -o OUT` at 64x48 on the CPU renderer, plus `extra`.
+fn render(scene: &str, out: &str, extra: &[&str]) -> Output {
+    render_on("cpu", scene, out, extra)
+}
+
+/// `sdfc render SCENE -o OUT` at 64x48 on `device`, plus `extra`.
+fn render_on(device: &str, scene: &str, out: &str, extra: &[&str]) -> Output {
+    let mut args = vec![
+        "render", scene, "-o", out, "--width", "64", "--height", "48", "--device", device,
+    ];
+    args.extend(extra);
+    sdfc(&args, None)
+}
+
+#[test]
+fn tasks_run_from_any_folder_on_the_built_in_scenes() {
+    let dir = scratch_dir("tasks-anywhere");
+    let out = sdfc_in(
+        &dir,
+        &[
+            "tasks", "--out", "out", "--width", "32", "--height", "24", "--device", "cpu",
+        ],
+        &[],
+    );
+    ok(&out, "tasks outside the repository");
+    for i in 1..=6 {
+        assert!(std::path::Path::new(&format!("{dir}/out/Task{i}.png")).exists());
+        let glsl = std::fs::read(format!("{dir}/out/fragment_shader - Task{i}.glsl")).unwrap();
+        let compiled = sdfc(
+            &[
+                "compile",
+                &format!("scenes/task{i}.ron"),
+                "--target",
+                "glsl330",
+            ],
+            None,
+        );
+        assert_eq!(
+            glsl, compiled.stdout,
+            "the built-in task {i} is scenes/task{i}.ron"
+        );
+    }
+    // `--scenes DIR` still reads the files, and names them in errors.
+    let scenes = scratch_dir("tasks-scenes");
+    std::fs::write(
+        format!("{scenes}/task1.ron"),
+        "Scene(root: Sphre(radius: 1))",
+    )
+    .unwrap();
+    let out = sdfc_in(&dir, &["tasks", "--out", "out", "--scenes", &scenes], &[]);
+    fails_with(
+        &out,
+        &format!("{scenes}/task1.ron:1:13"),
+        "a broken --scenes folder",
+    );
+}
+
+#[test]
+fn dash_means_standard_output_for_compile_and_render() {
+    let dir = scratch_dir("dash");
+    let to_file = sdfc(&["compile", "scenes/task2.ron", "--target", "wgsl"], None);
+    let dash = sdfc_in(
+        REPO,
+        &["compile", "scenes/task2.ron", "--target", "wgsl", "-o", "-"],
+        &[],
+    );
+    ok(&dash, "compile -o -");
+    assert_eq!(dash.stdout, to_file.stdout);
+    let png = render("scenes/task1.ron", "-", &[]);
+    let err = ok(&png, "render -o -");
+    assert!(png.stdout.starts_with(b"\x89PNG\r\n\x1a\n"), "{err}");
+    assert!(err.contains("<stdout>: 64x48"), "{err}");
+    assert!(
+        !std::path::Path::new(&format!("{REPO}/-")).exists(),
+        "a file named `-`"
+    );
+    // The same picture as -o FILE.png.
+    let file = format!("{dir}/t1.png");
+    ok(&render("scenes/task1.ron", &file, &[]), "render -o t1.png");
+    assert_eq!(std::fs::read(&file).unwrap(), png.stdout);
+}
+
+#[test]
+fn render_writes_the_format_its_extension_names_or_refuses() {
+    let dir = scratch_dir("formats");
+    for (name, magic) in [
+        ("a.png", &b"\x89PNG"[..]),
+        ("a.PNG", b"\x89PNG"),
+        ("a.jpg", b"\xff\xd8\xff"),
+        ("a.jpeg", b"\xff\xd8\xff"),
+        ("a.gif", b"GIF89a"),
+    ] {
+        let path = format!("{dir}/{name}");
+        ok(&render("scenes/task1.ron", &path, &[]), name);
+        let bytes = std::fs::read(&path).unwrap();
+        assert!(bytes.starts_with(magic), "{name} holds {:?}", &bytes[..4]);
+        let img = image::load_from_memory(&bytes).unwrap();
+        assert_eq!((img.width(), img.height()), (64, 48), "{name}");
+    }
+    for name in ["a.bmp", "a.txt", "noext"] {
+        let path = format!("{dir}/{name}");
+        fails_with(
+            &render("scenes/task1.ron", &path, &[]),
+            "cannot tell which image format",
+            name,
+        );
+        assert!(!std::path::Path::new(&path).exists(), "{name} was written");
+    }
+    fails_with(
+        &render("scenes/task1.ron", &format!("{dir}/"), &[]),
+        "is a folder",
+        "a still image into a folder",
+    );
+}
+
+#[test]
+fn points_are_x_y_z_or_x_comma_y_comma_z_everywhere() {
+    let eval = |args: &[&str], stdin: Option<&str>| {
+        let mut all = vec!["eval", "scenes/task1.ron"];
+        all.extend(args);
+        let out = sdfc(&all, stdin);
+        ok(&out, &format!("{args:?}"));
+        String::from_utf8(out.stdout).unwrap()
+    };
+    for args in [
+        &["3", "0", "0"][..],
+        &["3,0,0"],
+        &["3, 0, 0"],
+        &["3 0 0"],
+        &["3,", "0", "0"],
+    ] {
+        assert_eq!(eval(args, None), "2\n", "{args:?}");
+    }
+    assert_eq!(eval(&["-3", "0", "0"], None), "2\n");
+    assert_eq!(eval(&["--", "-3,0,0"], None), "2\n");
+    assert_eq!(eval(&[], Some("3 0 0\n3,0,0\n 3 , 0 ,0 \n")), "2\n2\n2\n");
+    let bad = sdfc(&["eval", "scenes/task1.ron", "3,0"], None);
+    fails_with(
+        &bad,
+        "the point `3,0`: expected three numbers",
+        "two numbers",
+    );
+    // render's camera flags take both forms too: the same picture either way.
+    let commas = render("scenes/task1.ron", "-", &["--camera-position", "4,3,5"]);
+    let spaces = render("scenes/task1.ron", "-", &["--camera-position", "4 3 5"]);
+    ok(&commas, "commas");
+    ok(&spaces, "spaces");
+    assert_eq!(commas.stdout, spaces.stdout);
+    let default = render("scenes/task1.ron", "-", &[]);
+    assert_ne!(commas.stdout, default.stdout, "the flag moved the camera");
+}
+
+#[test]
+fn eval_streams_results_and_reports_each_bad_line_in_place() {
+    let out = sdfc(
+        &["eval", "scenes/task1.ron"],
+        Some("3 0 0\n1 x 3\n3,0,0\n\n2, 2, 0\n1 2\n4 0 0\n"),
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    let lines: Vec<f32> = String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| l.parse().unwrap())
+        .collect();
+    assert_eq!(
+        lines,
+        [2.0, 2.0, 2f32.sqrt(), 3.0],
+        "the good lines' results are kept"
+    );
+    for needle in [
+        "<stdin>:2:3: expected a finite number, found `x`",
+        "<stdin>:6:4: expected three numbers",
+        "2 of 6 input lines",
+    ] {
+        assert!(err.contains(needle), "no {needle:?} in\n{err}");
+    }
+}
+
+#[test]
+fn the_step_view_is_scaled_to_the_frames_maximum_or_a_given_scale() {
+    let dir = scratch_dir("steps");
+    for device in devices() {
+        let path = format!("{dir}/steps-{device}.png");
+        let steps = |extra: &[&str]| {
+            let mut args = vec![
+                "render",
+                "scenes/task4.ron",
+                "-o",
+                &path,
+                "--width",
+                "64",
+                "--height",
+                "48",
+                "--device",
+                device,
+                "--view",
+                "steps",
+            ];
+            args.extend(extra);
+            let err = ok(&sdfc(&args, None), &format!("{device} {extra:?}"));
+            let grey = image::open(&path).unwrap().to_luma8();
+            (err, *grey.iter().max().unwrap())
+        };
+        let (err, brightest) = steps(&[]);
+        let max = err.split("max ").nth(1).unwrap().trim().to_string();
+        assert!(
+            err.contains(&format!("white is {max} steps (the frame's maximum")),
+            "{device}: {err}"
+        );
+        assert_eq!(brightest, 255, "{device}: the slowest pixel is white");
+        let (err, brightest) = steps(&["--step-scale", "100000"]);
+        assert!(
+            err.contains("white is 100000 steps (--step-scale)"),
+            "{err}"
+        );
+        assert!(brightest < 5, "{device}: {brightest}");
+    }
+    for (args, needle) in [
+        (
+            &["--view", "steps", "--step-scale", "0"][..],
+            "positive number of steps",
+        ),
+        (&["--step-scale", "8"], "add --view steps"),
+    ] {
+        fails_with(
+            &render("scenes/task4.ron", &format!("{dir}/x.png"), args),
+            needle,
+            &format!("{args:?}"),
+        );
+    }
+}
+
+#[test]
+fn slow_stages_say_so_in_plain_lines_and_quick_ones_stay_quiet() {
+    let dir = scratch_dir("progress");
+    let path = format!("{dir}/p.png");
+    let args = [
+        "render",
+        "scenes/task1.ron",
+        "-o",
+        &path,
+        "--width",
+        "16",
+        "--height",
+        "12",
+        "--device",
+        "cpu",
+    ];
+    let quick = ok(&sdfc_in(REPO, &args, &[]), "quick");
+    assert!(!quick.contains("..."), "{quick}");
+    // SDFC_PROGRESS_AFTER_MS=0 treats every stage as slow.
+    let slow = ok(
+        &sdfc_in(REPO, &args, &[("SDFC_PROGRESS_AFTER_MS", "0")]),
+        "slow",
+    );
+    for needle in [
+        "sdfc: compiling the scene...\n",
+        "sdfc: rendering... (every step evaluates every shape",
+        "sdfc: rendering: done in ",
+    ] {
+        assert!(slow.contains(needle), "no {needle:?} in\n{slow}");
+    }
+    assert!(
+        !slow.contains('\r') && !slow.contains('\x1b'),
+        "terminal codes in\n{slow:?}"
+    );
+}
+
+#[test]
+fn animations_go_to_numbered_pngs_a_gif_or_an_apng() {
+    let dir = scratch_dir("anim");
+    let anim_on = |device: &str, out: &str| {
+        let args = ["--time-range", "0:0.5", "--fps", "8"];
+        render_on(device, "scenes/appendix/twisted_torus.ron", out, &args)
+    };
+    let anim = |out: &str| anim_on("cpu", out);
+    for device in devices() {
+        let frames = format!("{dir}/{device}-frames/");
+        let err = ok(&anim_on(device, &frames), "frames");
+        assert!(err.contains("frame 4/4 (time 0.375 s)"), "{err}");
+        let read = |i: usize| std::fs::read(format!("{frames}frame_{i:04}.png")).unwrap();
+        assert_ne!(read(0), read(3), "{device}: time moves the torus");
+        assert!(!std::path::Path::new(&format!("{frames}frame_0004.png")).exists());
+    }
+    let gif = format!("{dir}/a.gif");
+    ok(&anim(&gif), "gif");
+    let decoder =
+        image::codecs::gif::GifDecoder::new(std::io::Cursor::new(std::fs::read(&gif).unwrap()))
+            .unwrap();
+    use image::AnimationDecoder;
+    assert_eq!(decoder.into_frames().count(), 4);
+    let apng = format!("{dir}/a.png");
+    ok(&anim(&apng), "apng");
+    let bytes = std::fs::read(&apng).unwrap();
+    let actl = bytes
+        .windows(4)
+        .position(|w| w == b"acTL")
+        .expect("an APNG");
+    assert_eq!(
+        &bytes[actl + 4..actl + 8],
+        &4u32.to_be_bytes(),
+        "four frames"
+    );
+    // A turntable without a time range: --frames views around the target.
+    let turn = format!("{dir}/turn/");
+    ok(
+        &render("scenes/task2.ron", &turn, &["--orbit", "--frames", "3"]),
+        "orbit",
+    );
+    let read = |i: usize| std::fs::read(format!("{turn}frame_{i:04}.png")).unwrap();
+    assert_ne!(read(0), read(1), "the camera moved");
+    for (out, args, needle) in [
+        (
+            "a.jpg",
+            &["--time-range", "0:1"][..],
+            "JPEG holds one picture",
+        ),
+        ("-", &["--orbit"], "cannot go to standard output"),
+        ("b.gif", &["--time-range", "2:1"], "END must be after START"),
+        ("b.gif", &["--time-range", "soon"], "expects `START:END`"),
+        (
+            "b.gif",
+            &["--time-range", "0:1", "--fps", "0"],
+            "--fps must be from 1",
+        ),
+        (
+            "b.gif",
+            &["--orbit", "--frames", "0"],
+            "--frames must be from 1",
+        ),
+    ] {
+        let path = if out == "-" {
+            out.to_string()
+        } else {
+            format!("{dir}/{out}")
+        };
+        fails_with(
+            &render("scenes/task1.ron", &path, args),
+            needle,
+            &format!("{out} {args:?}"),
+        );
+        assert!(
+            out == "-" || !std::path::Path::new(&path).exists(),
+            "{out} was written"
+        );
+    }
 }
