@@ -11,7 +11,7 @@ pub mod validate;
 use sdfc_ir::Program;
 
 pub use target::{Stage, Target};
-pub use validate::ValidationError;
+pub use validate::{ErrorKind, ValidationError};
 
 /// Generates shader source for `program`; the text has passed naga before it is returned.
 pub fn generate(
@@ -40,7 +40,7 @@ fn generate_for(
     }
     let code = scene::generate(program);
     let lang = target.lang();
-    let body = target::body(lang, &code, roots);
+    let body = target::body(lang, &code, roots)?;
     let cam = program.cameras[program.screenshot_camera].1;
     let out = match target {
         Target::Wgsl => {
@@ -76,7 +76,7 @@ fn generate_for(
             format!(
                 "{header}\n{}\n{body}\n{}",
                 target::SHADERTOY_GLOBALS,
-                target::shadertoy_main(&st)
+                target::shadertoy_main(&st)?
             )
         }
     };
@@ -123,6 +123,7 @@ fn vertex(target: Target, header: &str) -> Result<String, ValidationError> {
         Target::Shadertoy => Err(ValidationError {
             language: "GLSL",
             details: "Shadertoy has no vertex stage: paste the fragment shader alone".into(),
+            kind: ErrorKind::Unsupported,
         }),
         _ => {
             let text = target::glsl_vertex(target).expect("GLSL targets have a vertex shader");

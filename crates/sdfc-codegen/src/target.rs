@@ -82,15 +82,15 @@ pub struct ShadertoyCamera {
 
 /// The scene code and the prelude items it needs, in dependency order, for one language.
 /// `roots` names prelude items wanted beyond what the scene code calls.
-pub fn body(lang: Lang, code: &SceneCode, roots: &str) -> String {
+pub fn body(lang: Lang, code: &SceneCode, roots: &str) -> Result<String, print::NonFinite> {
     let mut generated_early = String::new();
     for f in &code.early {
-        generated_early.push_str(&print::function(lang, f));
+        generated_early.push_str(&print::function(lang, f)?);
         generated_early.push('\n');
     }
     let mut generated_late = String::new();
     for f in &code.late {
-        generated_late.push_str(&print::function(lang, f));
+        generated_late.push_str(&print::function(lang, f)?);
         generated_late.push('\n');
     }
     let all_generated = format!("{generated_early}{generated_late} shade_pixel {roots}");
@@ -105,7 +105,7 @@ pub fn body(lang: Lang, code: &SceneCode, roots: &str) -> String {
     };
     let mut out = String::new();
     for c in &code.consts {
-        out.push_str(&print::constant(lang, c));
+        out.push_str(&print::constant(lang, c)?);
     }
     out.push_str("\n// ---- runtime prelude: primitives, operators, textures, sky ----\n\n");
     out.push_str(&section(Phase::Early));
@@ -117,7 +117,7 @@ pub fn body(lang: Lang, code: &SceneCode, roots: &str) -> String {
     out.push_str(&generated_late);
     out.push_str("// ---- runtime prelude: the pixel ----\n\n");
     out.push_str(&section(Phase::Lights));
-    out
+    Ok(out)
 }
 
 /// The WGSL uniform block, documented in docs/host-interface.md.
@@ -220,16 +220,16 @@ float u_time;
 ";
 
 /// The Shadertoy entry: the scene's screenshot camera, orbited by dragging the mouse.
-pub fn shadertoy_main(cam: &ShadertoyCamera) -> String {
-    let v = |a: [f32; 3]| {
-        format!(
+pub fn shadertoy_main(cam: &ShadertoyCamera) -> Result<String, print::NonFinite> {
+    let v = |a: [f32; 3]| -> Result<String, print::NonFinite> {
+        Ok(format!(
             "vec3({}, {}, {})",
-            print::float(a[0]),
-            print::float(a[1]),
-            print::float(a[2])
-        )
+            print::float(a[0])?,
+            print::float(a[1])?,
+            print::float(a[2])?
+        ))
     };
-    format!(
+    Ok(format!(
         "\
 void mainImage(out vec4 fragColor, in vec2 fragCoord) {{
     u_resolution = iResolution.xy;
@@ -248,10 +248,10 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {{
     fragColor = shade_pixel(frag, iResolution.xy, eye, target, {fov}, 0);
 }}
 ",
-        target = v(cam.target),
-        eye = v(cam.position),
-        fov = print::float(cam.fov_y)
-    )
+        target = v(cam.target)?,
+        eye = v(cam.position)?,
+        fov = print::float(cam.fov_y)?
+    ))
 }
 
 /// The vertex shader for a GLSL target: a full-screen triangle from the vertex index.

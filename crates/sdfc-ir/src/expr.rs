@@ -2,7 +2,7 @@
 
 use std::collections::HashMap;
 
-pub use sdfc_scene::expr::{BinOp, Func};
+pub use sdfc_scene::expr::{BinOp, Func, Interval};
 
 /// An expression's index in its [`ExprPool`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -211,66 +211,20 @@ impl ExprPool {
         ]
     }
 
-    /// A range containing every value `e` takes over all times (possibly infinite).
+    /// A range containing every value `e` takes over all times (possibly infinite). The
+    /// interval rules live beside the functions' definitions in `sdfc_scene::expr`, so the
+    /// checker's domain errors and these ranges cannot disagree.
     pub fn range(&self, e: E) -> Interval {
         match self.node(e) {
             ENode::Const(b) => Interval::point(f32::from_bits(*b)),
-            ENode::Time => Interval::new(f32::NEG_INFINITY, f32::INFINITY),
-            ENode::Neg(a) => {
-                let r = self.range(*a);
-                Interval::new(-r.hi, -r.lo)
-            }
-            ENode::Bin(op, a, b) => {
-                let (x, y) = (self.range(*a), self.range(*b));
-                match op {
-                    BinOp::Add => Interval::new(x.lo + y.lo, x.hi + y.hi),
-                    BinOp::Sub => Interval::new(x.lo - y.hi, x.hi - y.lo),
-                    BinOp::Mul => {
-                        Interval::hull(&[x.lo * y.lo, x.lo * y.hi, x.hi * y.lo, x.hi * y.hi])
-                    }
-                    BinOp::Div if y.lo > 0.0 || y.hi < 0.0 => {
-                        Interval::hull(&[x.lo / y.lo, x.lo / y.hi, x.hi / y.lo, x.hi / y.hi])
-                    }
-                    BinOp::Div => Interval::everything(),
-                }
-            }
+            ENode::Time => Interval::everything(),
+            ENode::Neg(a) => self.range(*a).neg(),
+            // Hash-consing makes `x * x` one node twice: a square, never negative.
+            ENode::Bin(BinOp::Mul, a, b) if a == b => self.range(*a).square(),
+            ENode::Bin(op, a, b) => op.range(self.range(*a), self.range(*b)),
             ENode::Call(f, args) => {
                 let r: Vec<Interval> = args.iter().map(|&a| self.range(a)).collect();
-                match f {
-                    Func::Sin | Func::Cos => trig_range(*f, r[0]),
-                    Func::Abs => {
-                        let x = r[0];
-                        if x.lo >= 0.0 {
-                            x
-                        } else if x.hi <= 0.0 {
-                            Interval::new(-x.hi, -x.lo)
-                        } else {
-                            Interval::new(0.0, (-x.lo).max(x.hi))
-                        }
-                    }
-                    Func::Min => Interval::new(r[0].lo.min(r[1].lo), r[0].hi.min(r[1].hi)),
-                    Func::Max => Interval::new(r[0].lo.max(r[1].lo), r[0].hi.max(r[1].hi)),
-                    Func::Clamp => Interval::new(
-                        r[0].lo.max(r[1].lo).min(r[2].hi),
-                        r[0].hi.max(r[1].lo).min(r[2].hi),
-                    ),
-                    Func::Sqrt => Interval::new(r[0].lo.max(0.0).sqrt(), r[0].hi.max(0.0).sqrt()),
-                    Func::Floor => Interval::new(r[0].lo.floor(), r[0].hi.floor()),
-                    Func::Fract | Func::Smoothstep => Interval::new(0.0, 1.0),
-                    Func::Sign => Interval::new(-1.0, 1.0),
-                    Func::Exp => Interval::new(r[0].lo.exp(), r[0].hi.exp()),
-                    Func::Mod if r[1].lo > 0.0 => Interval::new(0.0, r[1].hi),
-                    Func::Mix => {
-                        let t = r[2];
-                        let ends = [r[0].lo, r[0].hi, r[1].lo, r[1].hi];
-                        if t.lo >= 0.0 && t.hi <= 1.0 {
-                            Interval::hull(&ends)
-                        } else {
-                            Interval::everything()
-                        }
-                    }
-                    _ => Interval::everything(),
-                }
+                f.range(&r)
             }
         }
     }
@@ -279,69 +233,6 @@ impl ExprPool {
     pub fn max_abs(&self, e: E) -> f32 {
         let r = self.range(e);
         r.lo.abs().max(r.hi.abs())
-    }
-}
-
-fn trig_range(f: Func, x: Interval) -> Interval {
-    if (x.hi - x.lo).is_nan() || x.hi - x.lo >= std::f32::consts::TAU || !x.lo.is_finite() {
-        return Interval::new(-1.0, 1.0);
-    }
-    // Sample the ends and every extremum inside.
-    let shift = if f == Func::Cos {
-        0.0
-    } else {
-        std::f32::consts::FRAC_PI_2
-    };
-    let mut vals = vec![f.apply(&[x.lo]), f.apply(&[x.hi])];
-    let first = ((x.lo - shift) / std::f32::consts::PI).ceil() as i64;
-    let last = ((x.hi - shift) / std::f32::consts::PI).floor() as i64;
-    for k in first..=last {
-        vals.push(if k % 2 == 0 { 1.0 } else { -1.0 });
-    }
-    Interval::hull(&vals)
-}
-
-/// A closed range of reals, with infinite ends allowed.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Interval {
-    /// Lower end.
-    pub lo: f32,
-    /// Upper end.
-    pub hi: f32,
-}
-
-impl Interval {
-    /// `[lo, hi]`; NaN ends widen to everything.
-    pub fn new(lo: f32, hi: f32) -> Self {
-        if lo.is_nan() || hi.is_nan() {
-            Interval::everything()
-        } else {
-            Interval { lo, hi }
-        }
-    }
-
-    /// A single value.
-    pub fn point(v: f32) -> Self {
-        Interval::new(v, v)
-    }
-
-    /// All reals.
-    pub fn everything() -> Self {
-        Interval {
-            lo: f32::NEG_INFINITY,
-            hi: f32::INFINITY,
-        }
-    }
-
-    /// The smallest interval holding `vals`.
-    pub fn hull(vals: &[f32]) -> Self {
-        if vals.iter().any(|v| v.is_nan()) {
-            return Interval::everything();
-        }
-        Interval {
-            lo: vals.iter().copied().fold(f32::INFINITY, f32::min),
-            hi: vals.iter().copied().fold(f32::NEG_INFINITY, f32::max),
-        }
     }
 }
 
@@ -420,8 +311,103 @@ mod tests {
         let c = p.call(Func::Cos, vec![q]);
         assert_eq!(p.range(c), Interval::point(0.25f32.cos()));
         assert_eq!(
-            trig_range(Func::Sin, Interval::new(0.0, 2.0)),
+            Func::Sin.range(&[Interval::new(0.0, 2.0)]),
             Interval::new(0.0, 1.0)
         );
+    }
+
+    /// Samples `f` densely over `args` and asserts every value lies in `f.range(args)`.
+    fn encloses(f: Func, args: &[Interval]) {
+        let r = f.range(args);
+        let steps = 200;
+        let at = |x: Interval, i: usize| x.lo + (x.hi - x.lo) * i as f32 / steps as f32;
+        let check = |vals: &[f32]| {
+            let v = f.apply(vals);
+            assert!(
+                v.is_nan() || (r.lo <= v && v <= r.hi),
+                "{}({vals:?}) = {v} outside {r:?}",
+                f.name()
+            );
+        };
+        match args {
+            [x] => (0..=steps).for_each(|i| check(&[at(*x, i)])),
+            [x, y] => {
+                for i in (0..=steps).step_by(10) {
+                    for j in (0..=steps).step_by(10) {
+                        check(&[at(*x, i), at(*y, j)]);
+                    }
+                }
+            }
+            [x, y, z] => {
+                for i in (0..=steps).step_by(20) {
+                    for j in (0..=steps).step_by(20) {
+                        for k in (0..=steps).step_by(20) {
+                            check(&[at(*x, i), at(*y, j), at(*z, k)]);
+                        }
+                    }
+                }
+            }
+            _ => unreachable!("functions take one to three arguments"),
+        }
+    }
+
+    #[test]
+    fn ranges_of_the_new_functions_enclose_their_values() {
+        let i = Interval::new;
+        encloses(Func::Log, &[i(0.001, 50.0)]);
+        encloses(Func::Exp, &[i(-20.0, 20.0)]);
+        encloses(Func::Atan, &[i(-100.0, 3.0)]);
+        encloses(Func::Atan2, &[i(-3.0, 2.0), i(0.5, 4.0)]);
+        encloses(Func::Atan2, &[i(-3.0, 2.0), i(-4.0, 4.0)]);
+        encloses(Func::Asin, &[i(-1.0, 0.3)]);
+        encloses(Func::Acos, &[i(-0.7, 1.0)]);
+        encloses(Func::Ceil, &[i(-2.5, 3.5)]);
+        encloses(Func::Round, &[i(-2.5, 3.5)]);
+        encloses(Func::Fract, &[i(2.1, 2.9)]);
+        encloses(Func::Fract, &[i(-2.5, 3.5)]);
+        encloses(Func::Tan, &[i(-1.5, 1.5)]);
+        encloses(Func::Pow, &[i(0.5, 3.0), i(-2.0, 4.0)]);
+        encloses(Func::Mod, &[i(-7.0, 7.0), i(0.5, 3.0)]);
+        encloses(Func::Clamp, &[i(-2.0, 2.0), i(-1.0, 0.5), i(0.0, 1.0)]);
+    }
+
+    #[test]
+    fn pow_of_a_positive_base_is_tight() {
+        let mut p = ExprPool::default();
+        let t = p.time();
+        let two = p.c(2.0);
+        let e = p.call(Func::Pow, vec![two, t]);
+        // 2^time is never negative: its range starts at 0, not at -inf.
+        assert_eq!(p.range(e), Interval::new(0.0, f32::INFINITY));
+        let half = p.c(0.5);
+        let s = p.call(Func::Sin, vec![t]);
+        let e = p.call(Func::Pow, vec![two, s]);
+        let r = p.range(e);
+        assert!(
+            r.lo <= 0.5 && r.lo > 0.4999 && r.hi >= 2.0 && r.hi < 2.0001,
+            "{r:?}"
+        );
+        let e = p.call(Func::Pow, vec![half, s]);
+        let r = p.range(e);
+        assert!(r.lo <= 0.5 && r.hi >= 2.0 && r.hi < 2.0001, "{r:?}");
+    }
+
+    #[test]
+    fn a_square_is_never_negative() {
+        let mut p = ExprPool::default();
+        let t = p.time();
+        let sq = p.mul(t, t);
+        assert_eq!(p.range(sq).lo, 0.0);
+    }
+
+    #[test]
+    fn clamp_takes_the_lower_end_of_its_upper_bound() {
+        // clamp(5, 0, hi) is hi itself when hi < 5, so it can reach hi's lower end.
+        let r = Func::Clamp.range(&[
+            Interval::point(5.0),
+            Interval::point(0.0),
+            Interval::new(0.0, 10.0),
+        ]);
+        assert_eq!(r, Interval::new(0.0, 5.0));
     }
 }

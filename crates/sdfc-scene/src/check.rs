@@ -21,13 +21,18 @@ pub const MAX_STEPS: u32 = 100_000;
 
 /// Every problem in `scene`, in the order found.
 pub fn check(scene: &Scene) -> Vec<Diagnostic> {
-    let mut c = Checker { scene, out: vec![] };
+    let mut c = Checker {
+        scene,
+        out: vec![],
+        in_light: false,
+    };
     c.references();
     for (_, node) in &scene.defs.0 {
         c.node(node);
     }
     c.node(&scene.root);
     c.materials();
+    c.material_cycles();
     c.lights();
     c.cameras();
     c.background(&scene.background);
@@ -38,6 +43,8 @@ pub fn check(scene: &Scene) -> Vec<Diagnostic> {
 struct Checker<'a> {
     scene: &'a Scene,
     out: Vec<Diagnostic>,
+    /// Whether a light is being checked (its colour's help names `intensity`).
+    in_light: bool,
 }
 
 #[derive(Clone, Copy)]
@@ -46,6 +53,8 @@ enum Rule {
     NonNegative,
     /// Strictly between the bounds.
     Between(f32, f32),
+    /// A colour channel: from 0 to 1, both included.
+    Unit,
 }
 
 impl Checker<'_> {
@@ -69,6 +78,10 @@ impl Checker<'_> {
             );
             return;
         }
+        if let Some(d) = s.expr.domain_error() {
+            self.push(d);
+            return;
+        }
         let Some(v) = s.as_constant() else { return };
         if !v.is_finite() {
             self.value_error(
@@ -83,13 +96,23 @@ impl Checker<'_> {
             Rule::Positive => (v > 0.0, "greater than 0".to_string()),
             Rule::NonNegative => (v >= 0.0, "0 or more".to_string()),
             Rule::Between(lo, hi) => (v > lo && v < hi, format!("between {lo} and {hi}")),
+            Rule::Unit => ((0.0..=1.0).contains(&v), "from 0 to 1".to_string()),
         };
         if !ok {
-            self.value_error(
+            let mut d = Diagnostic::new(
+                ErrorKind::Value,
                 s.span,
                 format!("`{what}` must be {expected}, found {v}"),
-                format!("expected a value {expected}"),
-            );
+            )
+            .with_label(format!("expected a value {expected}"));
+            if matches!(rule, Rule::Unit) {
+                d = d.with_help(if what.starts_with("color") && self.in_light {
+                    "colour channels are 0..1; use the light's `intensity` to make it brighter"
+                } else {
+                    "colour channels are 0..1"
+                });
+            }
+            self.push(d);
         }
     }
 
@@ -193,8 +216,10 @@ impl Checker<'_> {
                     Diagnostic::new(ErrorKind::Schema, e.span, "give either `axis` and `degrees`, or `euler`, not both")
                         .with_label("second form of rotation"),
                 ),
+                // At the node's name, like serde's missing-field errors.
                 (None, None, None) => self.push(
-                    Diagnostic::new(ErrorKind::Schema, Span::default(), "`Rotate` needs `axis` and `degrees`, or `euler`")
+                    Diagnostic::new(ErrorKind::Schema, Span::new(tree.span.start, tree.span.start + "Rotate".len()), "`Rotate` needs `axis` and `degrees`, or `euler`")
+                        .with_label("this needs a rotation")
                         .with_help("write `Rotate(axis: (0, 1, 0), degrees: 45, child: ...)`"),
                 ),
             },
@@ -368,7 +393,7 @@ impl Checker<'_> {
         }
         let defs = self.scene.defs.names();
         for (_, m) in &self.scene.materials.0 {
-            self.vector(&m.color, "color", None);
+            self.vector(&m.color, "color", Some(Rule::Unit));
             self.scalar(&m.ambient, "ambient", Some(Rule::NonNegative));
             self.scalar(&m.diffuse, "diffuse", Some(Rule::NonNegative));
             self.scalar(&m.specular, "specular", Some(Rule::NonNegative));
@@ -395,19 +420,118 @@ impl Checker<'_> {
                         }
                         self.push(d);
                     }
-                    self.vector(from_color, "from_color", None);
-                    self.vector(to_color, "to_color", None);
-                    self.vector(line_color, "line_color", None);
+                    self.vector(from_color, "from_color", Some(Rule::Unit));
+                    self.vector(to_color, "to_color", Some(Rule::Unit));
+                    self.vector(line_color, "line_color", Some(Rule::Unit));
                     self.scalar(period, "period", Some(Rule::Positive));
                     self.scalar(line_every, "line_every", Some(Rule::Positive));
                     self.scalar(line_width, "line_width", Some(Rule::NonNegative));
                 }
                 Some(Texture::Checker { size, other }) => {
                     self.scalar(size, "size", Some(Rule::Positive));
-                    self.vector(other, "other", None);
+                    self.vector(other, "other", Some(Rule::Unit));
                 }
                 None => {}
             }
+        }
+    }
+
+    /// No material's `DistanceBands` measures a definition painted, through any chain of
+    /// `Ref`s and other materials' bands, with that material itself: lowering a material
+    /// needs the definitions it measures, so such a chain has no order to build in.
+    fn material_cycles(&mut self) {
+        let defs: HashMap<&str, &Tree> = self
+            .scene
+            .defs
+            .0
+            .iter()
+            .map(|(k, v)| (k.value.as_str(), v))
+            .collect();
+        // material → (the definition its bands measure, where that is written)
+        let measures: HashMap<&str, (&str, Span)> = self
+            .scene
+            .materials
+            .0
+            .iter()
+            .filter_map(|(name, m)| match &m.texture {
+                Some(Texture::DistanceBands { to, .. }) => {
+                    Some((name.value.as_str(), (to.value.as_str(), to.span)))
+                }
+                _ => None,
+            })
+            .collect();
+        let mut reported: Vec<&str> = vec![];
+        for (name, _) in &self.scene.materials.0 {
+            let start = name.value.as_str();
+            if reported.contains(&start) {
+                continue;
+            }
+            let Some(&(_, at)) = measures.get(start) else {
+                continue;
+            };
+            // Breadth-first over material → measured definition → its materials, for the
+            // shortest chain back to `start`.
+            let mut came_from: HashMap<&str, (&str, &str)> = HashMap::new();
+            let mut queue = std::collections::VecDeque::from([start]);
+            let mut closed = None;
+            while let Some(m) = queue.pop_front() {
+                let Some(&(def, _)) = measures.get(m) else {
+                    continue;
+                };
+                for painted in painted_with(def, &defs) {
+                    if painted == start {
+                        closed = Some((m, def));
+                        break;
+                    }
+                    if !came_from.contains_key(painted) && measures.contains_key(painted) {
+                        came_from.insert(painted, (m, def));
+                        queue.push_back(painted);
+                    }
+                }
+                if closed.is_some() {
+                    break;
+                }
+            }
+            let Some((mut m, mut def)) = closed else {
+                continue;
+            };
+            // Walk back to `start`: the chain, as alternating materials and definitions.
+            let mut chain = vec![start.to_string()];
+            loop {
+                chain.push(format!("definition `{def}`"));
+                chain.push(format!("material `{m}`"));
+                if m == start {
+                    break;
+                }
+                (m, def) = came_from[m];
+            }
+            chain.reverse();
+            chain.pop();
+            let first_def = &chain[1];
+            let message = if chain.len() == 2 {
+                format!(
+                    "material `{start}` measures {first_def}, which is painted with `{start}` itself"
+                )
+            } else {
+                format!(
+                    "material `{start}` measures {first_def}, which is painted, through other materials' bands, with `{start}` itself"
+                )
+            };
+            let cycle = chain.join(" → ") + &format!(" → material `{start}`");
+            reported.push(start);
+            for c in &chain {
+                if let Some(n) = c
+                    .strip_prefix("material `")
+                    .and_then(|c| c.strip_suffix('`'))
+                {
+                    reported.extend(measures.get_key_value(n).map(|(k, _)| *k));
+                }
+            }
+            self.push(
+                Diagnostic::new(ErrorKind::Reference, at, message)
+                    .with_label(format!("the cycle is {cycle}"))
+                    .with_help("measure a definition that is not painted with this material, e.g. an unpainted copy of the shape"),
+            );
         }
     }
 
@@ -448,7 +572,9 @@ impl Checker<'_> {
                     (color, intensity, shadow)
                 }
             };
-            self.vector(color, "color", Some(Rule::NonNegative));
+            self.in_light = true;
+            self.vector(color, "color", Some(Rule::Unit));
+            self.in_light = false;
             self.scalar(intensity, "intensity", Some(Rule::NonNegative));
             if let Shadow::Soft { k, .. } = shadow {
                 self.scalar(k, "k", Some(Rule::Positive));
@@ -497,10 +623,10 @@ impl Checker<'_> {
     fn background(&mut self, b: &Background) {
         match b {
             Background::Sky => {}
-            Background::Color(c) => self.vector(c, "color", Some(Rule::NonNegative)),
+            Background::Color(c) => self.vector(c, "color", Some(Rule::Unit)),
             Background::Gradient { top, bottom } => {
-                self.vector(top, "top", Some(Rule::NonNegative));
-                self.vector(bottom, "bottom", Some(Rule::NonNegative));
+                self.vector(top, "top", Some(Rule::Unit));
+                self.vector(bottom, "bottom", Some(Rule::Unit));
             }
         }
     }
@@ -542,6 +668,30 @@ fn collect_refs<'a>(n: &'a Tree, out: &mut Vec<(&'a str, Span)>) {
     for c in n.children() {
         collect_refs(c, out);
     }
+}
+
+/// Every material that paints definition `def`, following `Ref`s into other definitions.
+fn painted_with<'a>(def: &str, defs: &HashMap<&str, &'a Tree>) -> Vec<&'a str> {
+    let mut out = vec![];
+    let mut seen: Vec<&str> = vec![];
+    let mut stack: Vec<&'a Tree> = defs.get(def).copied().into_iter().collect();
+    while let Some(t) = stack.pop() {
+        match &t.value {
+            Node::Material { name, .. } => out.push(name.value.as_str()),
+            Node::Ref(r) => {
+                // A definition reached twice (or a `Ref` cycle, reported elsewhere) is read once.
+                if let Some((k, d)) = defs.get_key_value(r.value.as_str())
+                    && !seen.contains(k)
+                {
+                    seen.push(k);
+                    stack.push(d);
+                }
+            }
+            _ => {}
+        }
+        stack.extend(t.value.children());
+    }
+    out
 }
 
 fn collect_materials<'a>(n: &'a Tree, out: &mut Vec<(&'a str, Span)>) {

@@ -101,7 +101,8 @@ impl de::Error for DeError {
             Span::default(),
             format!("unknown name `{variant}`"),
         )
-        .with_label(format!("expected one of {}", list(expected)));
+        // `list` already says "one of" when there is a choice.
+        .with_label(format!("expected {}", list(expected)));
         if let Some(s) = did_you_mean(variant, expected) {
             d = d.with_help(format!("did you mean `{s}`?"));
         }

@@ -39,11 +39,25 @@ pub enum Func {
     Smoothstep,
     /// e to the power x.
     Exp,
+    /// Natural logarithm (of a number above 0).
+    Log,
+    /// Arctangent, in radians in [-pi/2, pi/2].
+    Atan,
+    /// `atan2(y, x)`: the angle of the point (x, y), in radians in [-pi, pi].
+    Atan2,
+    /// Arcsine (of a number in [-1, 1]), in radians.
+    Asin,
+    /// Arccosine (of a number in [-1, 1]), in radians.
+    Acos,
+    /// Round up.
+    Ceil,
+    /// Round to the nearest whole number, halves to even (2.5 → 2), as WGSL's `round`.
+    Round,
 }
 
 impl Func {
     /// Every function, for listings and suggestions.
-    pub const ALL: [Func; 16] = [
+    pub const ALL: [Func; 23] = [
         Func::Sin,
         Func::Cos,
         Func::Tan,
@@ -60,6 +74,13 @@ impl Func {
         Func::Sign,
         Func::Smoothstep,
         Func::Exp,
+        Func::Log,
+        Func::Atan,
+        Func::Atan2,
+        Func::Asin,
+        Func::Acos,
+        Func::Ceil,
+        Func::Round,
     ];
 
     /// The name used in scene files and in both shading languages.
@@ -81,13 +102,20 @@ impl Func {
             Func::Sign => "sign",
             Func::Smoothstep => "smoothstep",
             Func::Exp => "exp",
+            Func::Log => "log",
+            Func::Atan => "atan",
+            Func::Atan2 => "atan2",
+            Func::Asin => "asin",
+            Func::Acos => "acos",
+            Func::Ceil => "ceil",
+            Func::Round => "round",
         }
     }
 
     /// How many arguments it takes.
     pub fn arity(self) -> usize {
         match self {
-            Func::Min | Func::Max | Func::Pow | Func::Mod => 2,
+            Func::Min | Func::Max | Func::Pow | Func::Mod | Func::Atan2 => 2,
             Func::Clamp | Func::Mix | Func::Smoothstep => 3,
             _ => 1,
         }
@@ -128,6 +156,13 @@ impl Func {
                 t * t * (3.0 - 2.0 * t)
             }
             Func::Exp => a[0].exp(),
+            Func::Log => a[0].ln(),
+            Func::Atan => a[0].atan(),
+            Func::Atan2 => a[0].atan2(a[1]),
+            Func::Asin => a[0].asin(),
+            Func::Acos => a[0].acos(),
+            Func::Ceil => a[0].ceil(),
+            Func::Round => a[0].round_ties_even(),
         }
     }
 }
@@ -163,6 +198,261 @@ impl BinOp {
             BinOp::Sub => "-",
             BinOp::Mul => "*",
             BinOp::Div => "/",
+        }
+    }
+}
+
+/// A closed range of reals, with infinite ends allowed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Interval {
+    /// Lower end.
+    pub lo: f32,
+    /// Upper end.
+    pub hi: f32,
+}
+
+impl Interval {
+    /// `[lo, hi]`; NaN ends widen to everything.
+    pub fn new(lo: f32, hi: f32) -> Self {
+        if lo.is_nan() || hi.is_nan() {
+            Interval::everything()
+        } else {
+            Interval { lo, hi }
+        }
+    }
+
+    /// A single value.
+    pub fn point(v: f32) -> Self {
+        Interval::new(v, v)
+    }
+
+    /// All reals.
+    pub fn everything() -> Self {
+        Interval {
+            lo: f32::NEG_INFINITY,
+            hi: f32::INFINITY,
+        }
+    }
+
+    /// The smallest interval holding `vals`.
+    pub fn hull(vals: &[f32]) -> Self {
+        if vals.iter().any(|v| v.is_nan()) {
+            return Interval::everything();
+        }
+        Interval {
+            lo: vals.iter().copied().fold(f32::INFINITY, f32::min),
+            hi: vals.iter().copied().fold(f32::NEG_INFINITY, f32::max),
+        }
+    }
+
+    /// Whether this is a single value.
+    pub fn is_point(self) -> bool {
+        self.lo == self.hi
+    }
+
+    /// `-x`.
+    pub fn neg(self) -> Self {
+        Interval::new(-self.hi, -self.lo)
+    }
+
+    /// `x * x` of one value: never negative, unlike the product of two independent ranges.
+    pub fn square(self) -> Self {
+        let (a, b) = (self.lo * self.lo, self.hi * self.hi);
+        if self.lo <= 0.0 && self.hi >= 0.0 {
+            Interval::new(0.0, a.max(b))
+        } else {
+            Interval::new(a.min(b), a.max(b))
+        }
+    }
+
+    /// One ulp outward on each finite end, then clipped to `within`: library transcendental
+    /// functions are not correctly rounded, so the value at an end may differ by an ulp from
+    /// the shader's.
+    fn widen(self, within: Interval) -> Self {
+        if self.is_point() {
+            return self;
+        }
+        let lo = if self.lo.is_finite() {
+            self.lo.next_down()
+        } else {
+            self.lo
+        };
+        let hi = if self.hi.is_finite() {
+            self.hi.next_up()
+        } else {
+            self.hi
+        };
+        Interval::new(lo.max(within.lo), hi.min(within.hi))
+    }
+}
+
+impl BinOp {
+    /// A range holding `a op b` for every `a` in `x` and `b` in `y`. Rounding is monotone, so
+    /// operating on the ends in f32 encloses the f32 results exactly.
+    pub fn range(self, x: Interval, y: Interval) -> Interval {
+        match self {
+            BinOp::Add => Interval::new(x.lo + y.lo, x.hi + y.hi),
+            BinOp::Sub => Interval::new(x.lo - y.hi, x.hi - y.lo),
+            BinOp::Mul => Interval::hull(&[x.lo * y.lo, x.lo * y.hi, x.hi * y.lo, x.hi * y.hi]),
+            BinOp::Div if y.lo > 0.0 || y.hi < 0.0 => {
+                Interval::hull(&[x.lo / y.lo, x.lo / y.hi, x.hi / y.lo, x.hi / y.hi])
+            }
+            BinOp::Div => Interval::everything(),
+        }
+    }
+}
+
+/// `f(x)` for a non-decreasing `f`, widened by an ulp and kept inside `within`.
+fn rising(f: fn(f32) -> f32, x: Interval, within: Interval) -> Interval {
+    Interval::new(f(x.lo), f(x.hi)).widen(within)
+}
+
+fn trig_range(f: Func, x: Interval) -> Interval {
+    if (x.hi - x.lo).is_nan() || x.hi - x.lo >= std::f32::consts::TAU || !x.lo.is_finite() {
+        return Interval::new(-1.0, 1.0);
+    }
+    // Sample the ends and every extremum inside.
+    let shift = if f == Func::Cos {
+        0.0
+    } else {
+        std::f32::consts::FRAC_PI_2
+    };
+    let mut vals = vec![f.apply(&[x.lo]), f.apply(&[x.hi])];
+    let first = ((x.lo - shift) / std::f32::consts::PI).ceil() as i64;
+    let last = ((x.hi - shift) / std::f32::consts::PI).floor() as i64;
+    for k in first..=last {
+        vals.push(if k % 2 == 0 { 1.0 } else { -1.0 });
+    }
+    Interval::hull(&vals)
+}
+
+impl Func {
+    /// A range holding `f(args)` for all arguments in `args` (possibly infinite). A point in
+    /// gives the point out, so analyses of folded and unfolded programs agree.
+    pub fn range(self, r: &[Interval]) -> Interval {
+        use std::f32::consts::{FRAC_PI_2, PI};
+        if r.iter().all(|x| x.is_point()) {
+            let vals: Vec<f32> = r.iter().map(|x| x.lo).collect();
+            return Interval::point(self.apply(&vals));
+        }
+        let all = Interval::everything();
+        let half_turn = Interval::new(-FRAC_PI_2, FRAC_PI_2);
+        match self {
+            Func::Sin | Func::Cos => trig_range(self, r[0]),
+            Func::Tan => {
+                // Finite and rising inside one branch (-pi/2, pi/2) + k pi; f64 places the
+                // asymptotes between f32 values exactly.
+                let branch = |v: f32| {
+                    ((v as f64 + std::f64::consts::FRAC_PI_2) / std::f64::consts::PI).floor()
+                };
+                if r[0].lo.is_finite() && r[0].hi.is_finite() && branch(r[0].lo) == branch(r[0].hi)
+                {
+                    rising(f32::tan, r[0], all)
+                } else {
+                    all
+                }
+            }
+            Func::Abs => {
+                let x = r[0];
+                if x.lo >= 0.0 {
+                    x
+                } else if x.hi <= 0.0 {
+                    x.neg()
+                } else {
+                    Interval::new(0.0, (-x.lo).max(x.hi))
+                }
+            }
+            Func::Min => Interval::new(r[0].lo.min(r[1].lo), r[0].hi.min(r[1].hi)),
+            Func::Max => Interval::new(r[0].lo.max(r[1].lo), r[0].hi.max(r[1].hi)),
+            Func::Clamp => {
+                // min(max(x, lo), hi), one step at a time.
+                let m = Func::Max.range(&r[..2]);
+                Func::Min.range(&[m, r[2]])
+            }
+            Func::Mix => {
+                let t = r[2];
+                if t.lo >= 0.0 && t.hi <= 1.0 {
+                    Interval::hull(&[r[0].lo, r[0].hi, r[1].lo, r[1].hi])
+                } else {
+                    let d = BinOp::Sub.range(r[1], r[0]);
+                    BinOp::Add.range(r[0], BinOp::Mul.range(d, t))
+                }
+            }
+            Func::Sqrt => Interval::new(r[0].lo.max(0.0).sqrt(), r[0].hi.max(0.0).sqrt()),
+            Func::Pow => {
+                // x^y = exp(y ln x) is monotone in each argument, so the corners bound it.
+                let (x, y) = (r[0], r[1]);
+                if x.lo < 0.0 {
+                    return all;
+                }
+                Interval::hull(&[
+                    x.lo.powf(y.lo),
+                    x.lo.powf(y.hi),
+                    x.hi.powf(y.lo),
+                    x.hi.powf(y.hi),
+                ])
+                .widen(Interval::new(0.0, f32::INFINITY))
+            }
+            Func::Floor => Interval::new(r[0].lo.floor(), r[0].hi.floor()),
+            Func::Ceil => Interval::new(r[0].lo.ceil(), r[0].hi.ceil()),
+            Func::Round => Interval::new(r[0].lo.round_ties_even(), r[0].hi.round_ties_even()),
+            Func::Fract => {
+                let x = r[0];
+                if x.lo.is_finite() && x.hi.is_finite() && x.lo.floor() == x.hi.floor() {
+                    Interval::new(self.apply(&[x.lo]), self.apply(&[x.hi]))
+                } else {
+                    Interval::new(0.0, 1.0)
+                }
+            }
+            Func::Smoothstep => Interval::new(0.0, 1.0),
+            Func::Sign => Interval::new(Func::Sign.apply(&[r[0].lo]), Func::Sign.apply(&[r[0].hi])),
+            Func::Exp => rising(f32::exp, r[0], Interval::new(0.0, f32::INFINITY)),
+            Func::Log if r[0].lo >= 0.0 => rising(f32::ln, r[0], all),
+            Func::Log => all,
+            Func::Atan => rising(f32::atan, r[0], half_turn),
+            Func::Atan2 if r[1].lo > 0.0 => {
+                // The right half-plane: atan(y / x).
+                rising(f32::atan, BinOp::Div.range(r[0], r[1]), half_turn)
+            }
+            Func::Atan2 => Interval::new(-PI, PI),
+            Func::Asin => rising(f32::asin, r[0], half_turn),
+            Func::Acos => {
+                let x = r[0];
+                Interval::new(x.hi.acos(), x.lo.acos()).widen(Interval::new(0.0, PI))
+            }
+            Func::Mod if r[1].lo > 0.0 => Interval::new(0.0, r[1].hi),
+            Func::Mod if r[1].hi < 0.0 => Interval::new(r[1].lo, 0.0),
+            Func::Mod => all,
+        }
+    }
+
+    /// Why `f` is undefined somewhere on `args` (the shading languages leave these results
+    /// undefined, so a scene may not rely on them), or `None` where it is defined throughout.
+    pub fn domain_problem(self, r: &[Interval]) -> Option<String> {
+        let x = r[0];
+        match self {
+            Func::Sqrt if x.lo < 0.0 => Some(format!(
+                "`sqrt` of a value that can be {}; it needs 0 or more",
+                x.lo
+            )),
+            Func::Log if x.lo <= 0.0 => Some(format!(
+                "`log` of a value that can be {}; it needs a value above 0",
+                x.lo
+            )),
+            Func::Asin | Func::Acos if x.lo < -1.0 || x.hi > 1.0 => Some(format!(
+                "`{}` of a value that can be {}; it needs a value from -1 to 1",
+                self.name(),
+                if x.lo < -1.0 { x.lo } else { x.hi }
+            )),
+            Func::Pow if x.lo < 0.0 => Some(format!(
+                "`pow` of a base that can be {}; the base must be 0 or more",
+                x.lo
+            )),
+            Func::Pow if x.lo == 0.0 && r[1].lo <= 0.0 => Some(format!(
+                "`pow` of a base that can be 0 with an exponent that can be {}; 0 needs an exponent above 0",
+                r[1].lo
+            )),
+            _ => None,
         }
     }
 }
@@ -217,6 +507,65 @@ impl Expr {
         }
     }
 
+    /// A range holding every value the expression takes, over all times.
+    pub fn range(&self) -> Interval {
+        match &self.kind {
+            ExprKind::Num(n) => Interval::point(*n as f32),
+            ExprKind::Time => Interval::everything(),
+            ExprKind::Neg(e) => e.range().neg(),
+            ExprKind::Bin(BinOp::Mul, a, b) if a.same(b) => a.range().square(),
+            ExprKind::Bin(op, a, b) => op.range(a.range(), b.range()),
+            ExprKind::Call(f, args) => {
+                let r: Vec<Interval> = args.iter().map(Expr::range).collect();
+                f.range(&r)
+            }
+        }
+    }
+
+    /// The same expression, wherever it is written.
+    fn same(&self, other: &Expr) -> bool {
+        match (&self.kind, &other.kind) {
+            (ExprKind::Num(a), ExprKind::Num(b)) => a.to_bits() == b.to_bits(),
+            (ExprKind::Time, ExprKind::Time) => true,
+            (ExprKind::Neg(a), ExprKind::Neg(b)) => a.same(b),
+            (ExprKind::Bin(o, a, b), ExprKind::Bin(p, c, d)) => o == p && a.same(c) && b.same(d),
+            (ExprKind::Call(f, a), ExprKind::Call(g, b)) => {
+                f == g && a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.same(y))
+            }
+            _ => false,
+        }
+    }
+
+    /// The first call, innermost first, whose arguments can leave its domain (`log` of a value
+    /// that can reach 0, `asin` of 2, ...), as a located diagnostic.
+    pub fn domain_error(&self) -> Option<Diagnostic> {
+        match &self.kind {
+            ExprKind::Num(_) | ExprKind::Time => None,
+            ExprKind::Neg(e) => e.domain_error(),
+            ExprKind::Bin(_, a, b) => a.domain_error().or_else(|| b.domain_error()),
+            ExprKind::Call(f, args) => {
+                if let Some(d) = args.iter().find_map(Expr::domain_error) {
+                    return Some(d);
+                }
+                let r: Vec<Interval> = args.iter().map(Expr::range).collect();
+                let problem = f.domain_problem(&r)?;
+                let label = if self.uses_time() {
+                    "outside the function's domain at some time"
+                } else {
+                    "outside the function's domain"
+                };
+                Some(
+                    Diagnostic::new(ErrorKind::Expression, self.span, problem)
+                        .with_label(label)
+                        .with_help(match f {
+                            Func::Pow => "write `x * x` for a square, or use `pow(abs(x), y)`",
+                            _ => "keep the argument in range, e.g. with `clamp` or `max`",
+                        }),
+                )
+            }
+        }
+    }
+
     /// The first division whose divisor is a constant zero, for a diagnostic.
     pub fn constant_division_by_zero(&self) -> Option<Span> {
         match &self.kind {
@@ -263,7 +612,7 @@ pub fn parse(text: &str, base: usize) -> Result<Expr, Diagnostic> {
                 p.pos + c.len_utf8(),
                 format!("unexpected `{c}` in expression"),
             )
-            .with_label("expected an operator (+ - * /) or the end of the expression"));
+            .with_label("expected an operator (+ - * / % ^) or the end of the expression"));
     }
     Ok(e)
 }
@@ -315,17 +664,39 @@ impl ExprParser<'_> {
 
     fn product(&mut self) -> Result<Expr, Diagnostic> {
         let mut lhs = self.unary()?;
-        while let Some(c @ ('*' | '/')) = self.peek() {
+        while let Some(c @ ('*' | '/' | '%')) = self.peek() {
             self.pos += 1;
             let rhs = self.unary()?;
-            let op = if c == '*' { BinOp::Mul } else { BinOp::Div };
             let span = lhs.span.join(rhs.span);
-            lhs = Expr {
-                kind: ExprKind::Bin(op, Box::new(lhs), Box::new(rhs)),
-                span,
+            let kind = match c {
+                '*' => ExprKind::Bin(BinOp::Mul, Box::new(lhs), Box::new(rhs)),
+                '/' => ExprKind::Bin(BinOp::Div, Box::new(lhs), Box::new(rhs)),
+                // `a % b` is `mod(a, b)`: floored, like GLSL's mod, so it is never negative
+                // for a positive `b`.
+                _ => ExprKind::Call(Func::Mod, vec![lhs, rhs]),
             };
+            lhs = Expr { kind, span };
         }
         Ok(lhs)
+    }
+
+    /// `atom ^ unary`: right-associative, and tighter than a unary minus on its left, so
+    /// `-2^2` is -4 and `2^3^2` is 2^9; the exponent may carry a sign (`2^-1`).
+    fn power(&mut self) -> Result<Expr, Diagnostic> {
+        let base = self.atom()?;
+        if self.peek() != Some('^') {
+            return Ok(base);
+        }
+        let at = self.pos;
+        self.pos += 1;
+        self.nest(at)?;
+        let exponent = self.unary()?;
+        self.depth -= 1;
+        let span = base.span.join(exponent.span);
+        Ok(Expr {
+            kind: ExprKind::Call(Func::Pow, vec![base, exponent]),
+            span,
+        })
     }
 
     fn unary(&mut self) -> Result<Expr, Diagnostic> {
@@ -345,7 +716,7 @@ impl ExprParser<'_> {
             self.pos += 1;
             return self.unary();
         }
-        self.atom()
+        self.power()
     }
 
     fn nest(&mut self, at: usize) -> Result<(), Diagnostic> {

@@ -5,6 +5,7 @@ mod check;
 mod de;
 mod error;
 pub mod expr;
+mod recover;
 mod schema;
 mod span;
 mod suggest;
@@ -19,16 +20,31 @@ pub use suggest::did_you_mean;
 /// The largest scene file sdfc reads, in bytes.
 pub const MAX_FILE_BYTES: u64 = 16 * 1024 * 1024;
 
-/// Parses and checks scene text; every problem found is returned, in source order.
+/// Parses and checks scene text; every problem found is returned, in source order. Syntax
+/// errors stop at the first; schema and semantic errors are all reported.
 pub fn parse_str(src: &str) -> Result<Scene, Vec<Diagnostic>> {
     let value = syntax::parse(src).map_err(|d| vec![d])?;
-    let scene: Scene = de::from_value(&value).map_err(|d| vec![d])?;
-    let mut problems = check(&scene);
-    if problems.is_empty() {
-        Ok(scene)
-    } else {
-        problems.sort_by_key(|d| d.span.start);
-        Err(problems)
+    let recovered = recover::scene(value, src.len());
+    let mut problems = recovered.errors;
+    if let Some(scene) = &recovered.scene {
+        // What the checker says about a placeholder, or about a node holding one (an empty
+        // list standing in for a bad one), is not about the user's text.
+        let patched = &recovered.patched;
+        problems.extend(check(scene).into_iter().filter(|d| {
+            !patched.iter().any(|p| {
+                (p.start <= d.span.start && d.span.end <= p.end)
+                    || (d.span.start < p.end && p.start < d.span.end)
+            })
+        }));
+    }
+    match recovered.scene {
+        Some(scene) if problems.is_empty() => Ok(scene),
+        _ => {
+            // Stable, so two problems at one place keep the order they were found in.
+            problems.sort_by_key(|d| d.span.start);
+            problems.dedup();
+            Err(problems)
+        }
     }
 }
 

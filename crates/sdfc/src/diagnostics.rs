@@ -7,6 +7,7 @@ use codespan_reporting::term::{
     termcolor::{ColorChoice, StandardStream},
 };
 use sdfc_scene::{Diagnostic, LoadError, Span};
+use std::io::IsTerminal;
 
 /// Everything that can make a command fail.
 #[derive(Debug)]
@@ -36,6 +37,7 @@ impl Failure {
                     for d in diagnostics {
                         emit(path, source_text, d);
                     }
+                    eprintln!("{}", summary(path, diagnostics.len()));
                 }
                 other => eprintln!("error: {other}"),
             },
@@ -43,9 +45,46 @@ impl Failure {
                 path,
                 source,
                 diagnostic,
-            } => emit(path, source, diagnostic),
+            } => {
+                emit(path, source, diagnostic);
+                eprintln!("{}", summary(path, 1));
+            }
             Failure::Plain(msg) => eprintln!("error: {msg}"),
         }
+    }
+}
+
+/// The closing line after a file's diagnostics, as rustc writes it.
+fn summary(path: &str, count: usize) -> String {
+    format!(
+        "error: could not compile `{path}` due to {count} previous error{}",
+        if count == 1 { "" } else { "s" }
+    )
+}
+
+/// Whether diagnostics on standard error are coloured: `NO_COLOR` (any non-empty value) turns
+/// colour off, else `CLICOLOR_FORCE` (non-empty and not `0`) turns it on, else colour only
+/// when standard error is a terminal, so `2> file` gets plain text.
+fn color_choice() -> ColorChoice {
+    let set = |name: &str| std::env::var_os(name).filter(|v| !v.is_empty());
+    choose_color(
+        set("NO_COLOR").is_some(),
+        set("CLICOLOR_FORCE").is_some_and(|v| v != "0"),
+        std::io::stderr().is_terminal(),
+    )
+}
+
+/// [`color_choice`]'s rule, apart from the environment so it can be tested.
+fn choose_color(no_color: bool, force: bool, terminal: bool) -> ColorChoice {
+    if no_color {
+        ColorChoice::Never
+    } else if force {
+        ColorChoice::Always
+    } else if terminal {
+        // Auto still honours TERM=dumb.
+        ColorChoice::Auto
+    } else {
+        ColorChoice::Never
     }
 }
 
@@ -70,13 +109,45 @@ fn emit(path: &str, source: &str, d: &Diagnostic) {
         report = report.with_notes(vec![format!("help: {h}")]);
     }
     let file = SimpleFile::new(path, source);
-    let writer = StandardStream::stderr(if std::env::var_os("NO_COLOR").is_some() {
-        ColorChoice::Never
-    } else {
-        ColorChoice::Auto
-    });
+    let writer = StandardStream::stderr(color_choice());
     let config = term::Config::default();
     if term::emit(&mut writer.lock(), &config, &file, &report).is_err() {
         eprintln!("error: {path}:{line}:{col}: {}", d.message);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn colour_only_on_a_terminal_unless_the_environment_says_otherwise() {
+        // (NO_COLOR set, CLICOLOR_FORCE set, stderr a terminal) → choice
+        let cases = [
+            ((false, false, true), ColorChoice::Auto),
+            ((false, false, false), ColorChoice::Never),
+            ((false, true, false), ColorChoice::Always),
+            ((true, false, true), ColorChoice::Never),
+            ((true, true, true), ColorChoice::Never),
+        ];
+        for ((no_color, force, terminal), want) in cases {
+            assert_eq!(
+                choose_color(no_color, force, terminal),
+                want,
+                "NO_COLOR={no_color} CLICOLOR_FORCE={force} terminal={terminal}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_summary_counts_like_rustc() {
+        assert_eq!(
+            summary("a.ron", 1),
+            "error: could not compile `a.ron` due to 1 previous error"
+        );
+        assert_eq!(
+            summary("a.ron", 3),
+            "error: could not compile `a.ron` due to 3 previous errors"
+        );
     }
 }

@@ -1,0 +1,245 @@
+//! What `sdfc check` finds in a file, as specifications: each case is a scene and the exact
+//! list of `line:column: message` it must produce, in source order.
+
+use sdfc_scene::parse_str;
+
+/// Every diagnostic for `src`, as `line:col: message`.
+fn diagnostics(src: &str) -> Vec<String> {
+    match parse_str(src) {
+        Ok(_) => vec![],
+        Err(ds) => ds
+            .iter()
+            .map(|d| {
+                let (l, c) = d.span.line_col(src);
+                format!("{l}:{c}: {}", d.message)
+            })
+            .collect(),
+    }
+}
+
+/// `src` gives exactly the diagnostics `expected` (each a `line:col: ` prefix and a part of
+/// the message), in this order.
+fn check(src: &str, expected: &[&str]) {
+    let got = diagnostics(src);
+    let matches = got.len() == expected.len()
+        && got.iter().zip(expected).all(|(g, e)| {
+            let (at, text) = e.split_once(' ').unwrap_or((e, ""));
+            g.starts_with(at) && g.contains(text)
+        });
+    assert!(
+        matches,
+        "for\n{src}\nexpected\n  {}\ngot\n  {}",
+        expected.join("\n  "),
+        got.join("\n  ")
+    );
+}
+
+#[test]
+fn every_independent_error_of_a_file_is_reported_in_source_order() {
+    check(
+        "Scene(root: Union([\n    Sphre(radius: 1),\n    Torus(major: 3),\n    Sphere(radius: -1),\n    Box(half_size: 1, colour: 2),\n]))",
+        &[
+            "2:5: unknown name `Sphre`",
+            "3:5: missing field `minor`",
+            "4:20: `radius` must be greater than 0",
+            "5:23: unknown field `colour`",
+        ],
+    );
+    // Schema errors in definitions, materials and lights, and a check error after them.
+    check(
+        r#"Scene(
+    defs: {"a": Sphere(radius: true)},
+    root: Material(name: "nope", child: Ref("a")),
+    materials: {"m": (color: (2, 0, 0))},
+    lights: [Point(position: (0, 5, 0), shadow: Sft)],
+)"#,
+        &[
+            "2:32: expected a number",
+            "3:26: no material named `nope`",
+            "4:31: `color.x` must be from 0 to 1, found 2",
+            "5:49: unknown name `Sft`",
+        ],
+    );
+}
+
+#[test]
+fn a_bad_child_does_not_also_make_its_parent_look_wrong() {
+    // The list is one error, not also "`Union` needs at least one child".
+    check(
+        "Scene(root: Union(Sphere(radius: 1)))",
+        &["1:19: expected a list"],
+    );
+    check(
+        "Scene(root: Rotate(degrees: 4, axis: (0, 1, 0), child: Sphre(radius: 1)))",
+        &["1:56: unknown name `Sphre`"],
+    );
+}
+
+#[test]
+fn syntax_errors_stop_at_the_first() {
+    check("Scene(root: Sphere(radius: 1]), extra: [)", &["1:29: "]);
+}
+
+#[test]
+fn rotate_without_an_angle_is_reported_at_its_name() {
+    // ../shared/repros/rotate_missing_angle_location.ron: it was reported at 1:1.
+    check(
+        "// a comment first\nScene(\n    root: Union([\n        Sphere(radius: 1),\n        Rotate(child: Box(half_size: 1)),\n    ]),\n)",
+        &["5:9: `Rotate` needs `axis` and `degrees`, or `euler`"],
+    );
+}
+
+#[test]
+fn an_unknown_name_lists_the_choices_once() {
+    let err = parse_str("Scene(root: Sphre(radius: 1))").unwrap_err();
+    let label = err[0].label.clone().unwrap();
+    assert!(label.starts_with("expected one of `"), "{label}");
+    assert!(!label.contains("one of one of"), "{label}");
+}
+
+#[test]
+fn colours_are_from_0_to_1_and_intensity_makes_a_light_brighter() {
+    let scene = |extra: &str| format!("Scene(root: Sphere(radius: 1), {extra})");
+    check(&scene(r#"materials: {"m": (color: (1, 1, 1))}"#), &[]);
+    check(&scene(r#"materials: {"m": (color: (0, 0, 0))}"#), &[]);
+    check(
+        &scene(r#"materials: {"m": (color: (2, 0, 0))}"#),
+        &["1:58: `color.x` must be from 0 to 1, found 2"],
+    );
+    check(
+        &scene(r#"materials: {"m": (color: -0.5)}"#),
+        &["1:57: `color` must be from 0 to 1, found -0.5"],
+    );
+    check(
+        &scene(r#"materials: {"m": (texture: Checker(other: (0, 1.5, 0)))}"#),
+        &["1:78: `other.y` must be from 0 to 1"],
+    );
+    check(
+        &scene(
+            r#"defs: {"d": Sphere(radius: 1)}, materials: {"m": (texture: DistanceBands(to: "d", from_color: (0, 0, 3), line_color: 9))}"#,
+        ),
+        &[
+            "1:133: `from_color.z` must be from 0 to 1",
+            "1:149: `line_color` must be from 0 to 1",
+        ],
+    );
+    check(
+        &scene("lights: [Point(position: (0, 5, 0), color: (1, 2, 1), intensity: 2)]"),
+        &["1:79: `color.y` must be from 0 to 1"],
+    );
+    let light = parse_str(&scene("lights: [Point(position: (0, 5, 0), color: 2)]")).unwrap_err();
+    assert!(light[0].help.as_deref().unwrap().contains("intensity"));
+    check(
+        &scene("background: Color((1, 1, 1.01))"),
+        &["1:57: `color.z` must be from 0 to 1"],
+    );
+    check(
+        &scene("background: Gradient(top: (0, 0, 1), bottom: 1.5)"),
+        &["1:77: `bottom` must be from 0 to 1"],
+    );
+}
+
+#[test]
+fn a_material_that_measures_a_shape_painted_with_itself_is_an_error() {
+    // ../shared/repros/panic_bands_material_cycle.ron: every command panicked.
+    check(
+        r#"Scene(
+    defs: {"g": Material(name: "m", child: Sphere(radius: 1))},
+    root: Ref("g"),
+    materials: {"m": (texture: DistanceBands(to: "g"))},
+)"#,
+        &["4:50: material `m` measures definition `g`, which is painted with `m` itself"],
+    );
+    // Through a `Ref` to another definition.
+    check(
+        r#"Scene(
+    defs: {"inner": Material(name: "m", child: Sphere(radius: 1)), "g": Union([Ref("inner"), Box(half_size: 1)])},
+    root: Ref("g"),
+    materials: {"m": (texture: DistanceBands(to: "g"))},
+)"#,
+        &["4:50: material `m` measures definition `g`, which is painted with `m` itself"],
+    );
+    // Through another material's bands: one error for the one cycle.
+    check(
+        r#"Scene(
+    defs: {"a": Material(name: "m2", child: Sphere(radius: 1)), "b": Material(name: "m1", child: Box(half_size: 1))},
+    root: Union([Ref("a"), Ref("b")]),
+    materials: {
+        "m1": (texture: DistanceBands(to: "a")),
+        "m2": (texture: DistanceBands(to: "b")),
+    },
+)"#,
+        &[
+            "5:43: material `m1` measures definition `a`, which is painted, through other materials' bands, with `m1` itself",
+        ],
+    );
+    // Measuring a shape painted with a different, non-measuring material is fine.
+    check(
+        r#"Scene(
+    defs: {"g": Material(name: "plain", child: Sphere(radius: 1))},
+    root: Material(name: "m", child: Ref("g")),
+    materials: {"m": (texture: DistanceBands(to: "g")), "plain": ()},
+)"#,
+        &[],
+    );
+}
+
+#[test]
+fn new_operators_and_functions_parse() {
+    for ok in [
+        "2 ^ 3",
+        "-2 ^ 2 + 5",
+        "2 ^ -1",
+        "7 % 3",
+        "atan(1) + atan2(1, 2) + asin(0.5) + acos(0.5)",
+        "log(2) + exp(1) + round(2.5) + ceil(0.2) + fract(1.5)",
+        "1 + 0.5 * sin(time) % 1",
+        "log(2 + sin(time))",
+        "asin(0.5 * sin(time))",
+        "pow(2, time) + 1",
+        "atan2(sin(time), cos(time)) + 4",
+        "sqrt(1 + time * time)",
+    ] {
+        let src = format!("Scene(root: Sphere(radius: \"{ok}\"))");
+        check(&src, &[]);
+    }
+}
+
+#[test]
+fn functions_outside_their_domain_are_located_errors() {
+    let radius = |e: &str| format!("Scene(root: Sphere(radius: \"{e}\"))");
+    // The error underlines the call, inside the string (which starts at column 29).
+    check(
+        &radius("log(0) + 2"),
+        &["1:29: `log` of a value that can be 0"],
+    );
+    check(
+        &radius("2 + log(sin(time))"),
+        &["1:33: `log` of a value that can be -1"],
+    );
+    check(
+        &radius("2 + asin(2 * sin(time))"),
+        &["1:33: `asin` of a value that can be -2"],
+    );
+    check(
+        &radius("acos(1.5)"),
+        &["1:29: `acos` of a value that can be 1.5"],
+    );
+    check(
+        &radius("2 + sqrt(sin(time))"),
+        &["1:33: `sqrt` of a value that can be -1"],
+    );
+    check(
+        &radius("(0 - 2) ^ 2"),
+        &["1:29: `pow` of a base that can be -2"],
+    );
+    check(
+        &radius("1 + pow(time, 2)"),
+        &["1:33: `pow` of a base that can be -inf"],
+    );
+    check(
+        &radius("1 + 0 ^ 0"),
+        &["1:33: `pow` of a base that can be 0 with an exponent"],
+    );
+    check(&radius("1 + 7 % 0"), &["1:37: division by zero"]);
+}
