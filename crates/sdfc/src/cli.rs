@@ -91,7 +91,12 @@ pub enum Command {
         step_scale: Option<f32>,
         /// Render an animation over scene time `START:END` (END excluded, so it loops),
         /// at `--fps` frames per second.
-        #[arg(long, value_name = "START:END", allow_hyphen_values = true)]
+        #[arg(
+            long,
+            value_name = "START:END",
+            allow_hyphen_values = true,
+            conflicts_with = "time"
+        )]
         time_range: Option<String>,
         /// Frames per second of an animation.
         #[arg(long, value_name = "N", default_value_t = 24)]

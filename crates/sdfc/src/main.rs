@@ -22,7 +22,14 @@ const STACK_BYTES: usize = 256 << 20;
 
 fn main() -> ExitCode {
     sdfc_render::gpu::quiet_wsi_probe();
-    let args = cli::Cli::parse();
+    // A bad command line is a bad input like any other: exit status 1, not clap's 2.
+    let args = match cli::Cli::try_parse() {
+        Ok(args) => args,
+        Err(e) => {
+            let _ = e.print();
+            return ExitCode::from(if e.use_stderr() { 1 } else { 0 });
+        }
+    };
     let outcome = if matches!(args.command, cli::Command::Preview { .. }) {
         // Window systems want their event loop on the main thread; the preview compiles scenes
         // on its own large-stack worker.

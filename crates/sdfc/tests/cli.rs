@@ -925,6 +925,12 @@ fn animations_go_to_numbered_pngs_a_gif_or_an_apng() {
             &["--orbit", "--frames", "0"],
             "--frames must be from 1",
         ),
+        (
+            "b.gif",
+            &["--time-range", "0:1", "--time", "3"],
+            "cannot be used with",
+        ),
+        ("b.gif", &["--frames", "3"], "--orbit"),
     ] {
         let path = if out == "-" {
             out.to_string()
