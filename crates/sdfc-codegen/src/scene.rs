@@ -29,6 +29,7 @@ pub fn generate(p: &Program) -> SceneCode {
         parts: Default::default(),
         parts_done: Default::default(),
         bounded_fns: Default::default(),
+        cell_fns: Default::default(),
     };
     g.name_defs();
     let mut early = vec![];
@@ -75,6 +76,9 @@ struct Gen<'a> {
     parts_done: std::cell::Cell<usize>,
     /// The functions of unions with bounded children, by node and enclosing definition.
     bounded_fns: std::cell::RefCell<HashMap<(N, Option<usize>), String>>,
+    /// The distance functions of repeated children evaluated in several cells, by child and
+    /// enclosing definition.
+    cell_fns: std::cell::RefCell<HashMap<(N, Option<usize>), String>>,
 }
 
 /// Variable numbering and statements of the function being built.
@@ -297,7 +301,7 @@ impl Gen<'_> {
             Node::Transform { m, t, child } => (self.transform_point(m, t, p), *child),
             Node::Scale { s, child } => (Ex::bin(BinOp::Div, p.clone(), self.e(*s)), *child),
             Node::Stretch { s, child } => (Ex::bin(BinOp::Div, p.clone(), self.v(*s)), *child),
-            Node::Repeat { period, child } => {
+            Node::Repeat { period, child, .. } => {
                 let c = |i: usize| {
                     if self.is(period[i], 0.0) {
                         p.clone().member(COMPONENTS[i])
@@ -314,6 +318,7 @@ impl Gen<'_> {
                 period,
                 count,
                 child,
+                ..
             } => {
                 let c = |i: usize| {
                     if count[i] <= 1 {
@@ -396,8 +401,7 @@ impl Gen<'_> {
             }
             Node::Round { child, .. }
             | Node::Onion { child, .. }
-            | Node::Lipschitz { child, .. }
-            | Node::Guard { child, .. }
+            | Node::Corrected { child, .. }
             | Node::Bounded { child, .. }
             | Node::Paint { child, .. }
             | Node::Def { child, .. } => return Some((p.clone(), *child)),
@@ -469,29 +473,95 @@ impl Gen<'_> {
             }
             Node::Round { r, .. } => Ex::bin(BinOp::Sub, d, self.e(*r)),
             Node::Onion { t, .. } => Ex::bin(BinOp::Sub, Ex::call("abs", vec![d]), self.e(*t)),
-            Node::Lipschitz { divisor, .. } => {
-                Ex::bin(BinOp::Div, d, Ex::F(f32::from_bits(*divisor)))
-            }
-            Node::Bounded { lo, hi, .. } => {
+            Node::Corrected { lc, lo, hi, child } => {
                 let (centre, half) = sdfc_ir::node::box_centre_half(*lo, *hi);
                 let v = |a: [f32; 3]| Ex::vec3(Ex::F(a[0]), Ex::F(a[1]), Ex::F(a[2]));
                 let local = Ex::bin(BinOp::Sub, p.clone(), v(centre));
-                Ex::call("max", vec![Ex::call("sd_box", vec![local, v(half)]), d])
-            }
-            Node::Guard { lo, hi, pad, .. } => {
-                let v = |a: &[u32; 3]| {
-                    Ex::vec3(
-                        Ex::F(f32::from_bits(a[0])),
-                        Ex::F(f32::from_bits(a[1])),
-                        Ex::F(f32::from_bits(a[2])),
-                    )
-                };
+                let mut args = vec![d, Ex::F(f32::from_bits(*lc))];
+                args.extend(self.stretch(self.p.graph.node(*child), p));
                 Ex::call(
-                    "guard_box",
-                    vec![p.clone(), v(lo), v(hi), Ex::F(f32::from_bits(*pad)), d],
+                    "max",
+                    vec![
+                        Ex::call("sd_box", vec![local, v(half)]),
+                        Ex::call("warp_bound", args),
+                    ],
                 )
             }
             _ => d,
+        }
+    }
+
+    /// `d0, d1, alpha, beta, rho` of a warp's stretch at `p`, as `sdfc_ir::lipschitz::Stretch::of`
+    /// computes them on the CPU.
+    fn stretch(&self, warp: &Node, p: &Ex) -> Vec<Ex> {
+        let abs = |e: Ex| match e {
+            Ex::F(v) => Ex::F(v.abs()),
+            e => Ex::call("abs", vec![e]),
+        };
+        let across = |a: usize| {
+            let pair = ["yz", "zx", "xy"][a];
+            Ex::call("length", vec![p.clone().member(pair)])
+        };
+        // `c * u + k`, leaving out what is zero.
+        let affine = |k: E, c: E, u: Ex| {
+            if self.is(c, 0.0) {
+                self.e(k)
+            } else {
+                let cu = Ex::bin(BinOp::Mul, self.e(c), u);
+                if self.is(k, 0.0) {
+                    cu
+                } else {
+                    Ex::bin(BinOp::Add, self.e(k), cu)
+                }
+            }
+        };
+        match *warp {
+            Node::Twist {
+                axis, rate, curve, ..
+            } => {
+                let a = axis as usize;
+                let u = p.clone().member(COMPONENTS[a]);
+                let twice = Ex::bin(BinOp::Mul, Ex::F(2.0), u);
+                let beta = match self.e(curve) {
+                    Ex::F(c) => Ex::F(2.0 * c.abs()),
+                    c => Ex::bin(BinOp::Mul, Ex::F(2.0), abs(c)),
+                };
+                vec![
+                    Ex::F(1.0),
+                    Ex::F(0.0),
+                    abs(affine(rate, curve, twice)),
+                    beta,
+                    across(a),
+                ]
+            }
+            Node::Taper {
+                axis, base, rate, ..
+            } => {
+                let a = axis as usize;
+                let u = p.clone().member(COMPONENTS[a]);
+                vec![
+                    abs(affine(base, rate, u)),
+                    abs(self.e(rate)),
+                    abs(self.e(rate)),
+                    Ex::F(0.0),
+                    across(a),
+                ]
+            }
+            Node::Bend { rate, .. } => {
+                let k = abs(self.e(rate));
+                vec![
+                    Ex::bin(
+                        BinOp::Add,
+                        Ex::F(1.0),
+                        Ex::bin(BinOp::Mul, k.clone(), across(2)),
+                    ),
+                    k,
+                    Ex::F(0.0),
+                    Ex::F(0.0),
+                    Ex::F(0.0),
+                ]
+            }
+            _ => unreachable!("lowering corrects only warps"),
         }
     }
 
@@ -567,6 +637,18 @@ impl Gen<'_> {
                 }
                 return b.bind('d', Ty::F32, acc, comment);
             }
+            Node::Repeat { near, .. } | Node::RepeatLimited { near, .. } if near.contains(&true) => {
+                let (cells, f) = self.cells(b, n, p, own_def);
+                let mut acc: Option<Ex> = None;
+                for q in cells {
+                    let d = Ex::call(f.clone(), vec![q]);
+                    acc = Some(match acc {
+                        None => d,
+                        Some(a) => Ex::call("min", vec![a, d]),
+                    });
+                }
+                acc.expect("at least the own cell")
+            }
             Node::Union(c) => nary(b, c, &|a, d| Ex::call("min", vec![a, d])),
             Node::Intersection(c) => nary(b, c, &|a, d| Ex::call("max", vec![a, d])),
             Node::Difference(c) => {
@@ -603,6 +685,90 @@ impl Gen<'_> {
             return value;
         }
         b.bind('d', Ty::F32, value, comment)
+    }
+
+    /// A repetition with neighbour axes: the points its child is evaluated at (the own
+    /// cell's, and each combination with the neighbouring cell on the point's side, in the
+    /// CPU evaluator's order) and the name of the child's distance function.
+    fn cells(&self, b: &mut Body, n: N, p: &Ex, own_def: Option<usize>) -> (Vec<Ex>, String) {
+        let (own, child) = self.space(b, n, p).expect("a repetition maps space");
+        let node = self.p.graph.node(n);
+        let (near, child_fn) = match node {
+            Node::Repeat { near, .. } | Node::RepeatLimited { near, .. } => {
+                (*near, self.cell_function(child, own_def))
+            }
+            _ => unreachable!("only repetitions have cells"),
+        };
+        let axes: Vec<usize> = (0..3).filter(|&i| near[i]).collect();
+        let neighbour: Vec<Ex> = axes
+            .iter()
+            .map(|&i| {
+                let value = match node {
+                    Node::RepeatLimited { period, count, .. } => Ex::call(
+                        "repeat_limited_near",
+                        vec![
+                            p.clone().member(COMPONENTS[i]),
+                            self.e(period[i]),
+                            Ex::F(count[i] as f32),
+                        ],
+                    ),
+                    Node::Repeat { period, .. } => Ex::call(
+                        "repeat_near",
+                        vec![own.clone().member(COMPONENTS[i]), self.e(period[i])],
+                    ),
+                    _ => unreachable!(),
+                };
+                b.bind('d', Ty::F32, value, Some("the neighbouring cell".into()))
+            })
+            .collect();
+        let cells = (0..1u32 << axes.len())
+            .map(|mask| {
+                if mask == 0 {
+                    return own.clone();
+                }
+                let mut c = COMPONENTS.map(|k| own.clone().member(k));
+                for (bit, &i) in axes.iter().enumerate() {
+                    if mask >> bit & 1 == 1 {
+                        c[i] = neighbour[bit].clone();
+                    }
+                }
+                let [x, y, z] = c;
+                Ex::vec3(x, y, z)
+            })
+            .collect();
+        (cells, child_fn)
+    }
+
+    /// The function computing `child`'s distance at its argument (a definition's own
+    /// function where the child is one).
+    fn cell_function(&self, child: N, own_def: Option<usize>) -> String {
+        if let Node::Def { def, .. } = self.p.graph.node(child)
+            && own_def != Some(*def as usize)
+        {
+            return self.names[&(*def as usize)].clone();
+        }
+        if let Some(name) = self.cell_fns.borrow().get(&(child, own_def)) {
+            return name.clone();
+        }
+        let mut b = Body::new();
+        let value = self.dist(&mut b, child, &Ex::var("p"), own_def);
+        b.stmts.push(St::Return(value));
+        let index = self.cell_fns.borrow().len();
+        let name = format!("sdf_cell{index}");
+        self.parts.borrow_mut().push(Function {
+            doc: vec![format!(
+                "A repeated shape ({}), evaluated in its own cell and the neighbouring ones.",
+                self.origin(child).unwrap_or_else(|| "child".into())
+            )],
+            name: name.clone(),
+            params: vec![("p".into(), Ty::Vec3)],
+            ret: Ty::F32,
+            body: b.stmts,
+        });
+        self.cell_fns
+            .borrow_mut()
+            .insert((child, own_def), name.clone());
+        name
     }
 
     fn has_bounded(&self, children: &[N]) -> bool {
@@ -783,11 +949,11 @@ impl Gen<'_> {
             if !seen.insert(n) || (n != start && matches!(node, Node::Def { .. })) {
                 continue;
             }
-            if let Node::Lipschitz { divisor, .. } = node {
-                let l = crate::print::float(f32::from_bits(*divisor));
-                return Some(format!(
-                    "Contains a warp divided by its Lipschitz bound {l}, computed by sdfc."
-                ));
+            if let Node::Corrected { .. } = node {
+                return Some(
+                    "Contains a warp whose distance sdfc corrects from its local stretch (warp_bound)."
+                        .to_string(),
+                );
             }
             stack.extend(node.children());
         }
@@ -903,6 +1069,30 @@ impl Gen<'_> {
                 return self.sample(b, *child, p, *material, used, memo);
             }
             Node::Def { child, .. } => return self.sample(b, *child, p, material, used, memo),
+            Node::Repeat { near, child, .. } | Node::RepeatLimited { near, child, .. }
+                if near.contains(&true) =>
+            {
+                // Shade the nearest copy: pick its cell by distance, then sample it once.
+                let (cells, f) = self.cells(b, n, p, None);
+                let mut best: Option<(Ex, Ex)> = None;
+                for q in cells {
+                    let d = b.bind('d', Ty::F32, Ex::call(f.clone(), vec![q.clone()]), None);
+                    best = Some(match best {
+                        None => (q, d),
+                        Some((bq, bd)) => {
+                            let nq = b.bind(
+                                'p',
+                                Ty::Vec3,
+                                Ex::call("nearer_point", vec![bq, bd.clone(), q, d.clone()]),
+                                None,
+                            );
+                            (nq, b.bind('d', Ty::F32, Ex::call("min", vec![bd, d]), None))
+                        }
+                    });
+                }
+                let q = best.expect("at least the own cell").0;
+                return self.sample(b, *child, &q, material, used, memo);
+            }
             Node::Union(c) | Node::Intersection(c) | Node::Difference(c) => {
                 let f = match node {
                     Node::Union(_) => "sample_union",

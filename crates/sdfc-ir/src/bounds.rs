@@ -94,6 +94,7 @@ pub struct Bounds<'a> {
     graph: &'a Graph,
     pool: &'a ExprPool,
     cache: Vec<Option<Aabb>>,
+    levels: std::collections::HashMap<(N, u32), Aabb>,
 }
 
 impl<'a> Bounds<'a> {
@@ -103,6 +104,7 @@ impl<'a> Bounds<'a> {
             graph,
             pool,
             cache: vec![None; graph.len()],
+            levels: Default::default(),
         }
     }
 
@@ -119,11 +121,26 @@ impl<'a> Bounds<'a> {
         if let Some(Some(b)) = self.cache.get(n.0 as usize) {
             return *b;
         }
-        let b = self.compute(n);
+        let b = self.compute(n, 0.0);
         if self.cache.len() <= n.0 as usize {
             self.cache.resize(n.0 as usize + 1, None);
         }
         self.cache[n.0 as usize] = Some(b);
+        b
+    }
+
+    /// The bound of where `n`'s field is at most `r` (`r >= 0`). Rounding and shelling read
+    /// a level set of their child's field, which reaches farther than `r` from the child's
+    /// surface wherever the field underestimates the distance (an ellipsoid, a stretch).
+    pub fn level(&mut self, n: N, r: f32) -> Aabb {
+        if r <= 0.0 {
+            return self.of(n);
+        }
+        if let Some(b) = self.levels.get(&(n, r.to_bits())) {
+            return *b;
+        }
+        let b = self.compute(n, r);
+        self.levels.insert((n, r.to_bits()), b);
         b
     }
 
@@ -133,14 +150,20 @@ impl<'a> Bounds<'a> {
         Aabb::centred(h)
     }
 
-    fn compute(&mut self, n: N) -> Aabb {
+    fn compute(&mut self, n: N, r: f32) -> Aabb {
         let pool = self.pool;
         match self.graph.node(n).clone() {
-            Node::Sphere { r } => Aabb::centred([self.hi(r); 3]),
+            Node::Sphere { r: radius } => Aabb::centred([self.hi(radius) + r; 3]),
+            // The cheap box's level sets are boxes too.
             Node::Box { h } | Node::CheapBox { h } | Node::RoundBox { h, .. } => {
-                Aabb::centred(self.hi3(h))
+                Aabb::centred(self.hi3(h)).expand(r)
             }
-            Node::Ellipsoid { radii } => Aabb::centred(self.hi3(radii)),
+            // (|p / radii| - 1) * min(radii) <= r: the ellipsoid grown by r / min(radii).
+            Node::Ellipsoid { radii } => {
+                let lo = radii.map(|e| pool.range(e).lo).into_iter().fold(INF, f32::min);
+                let grow = 1.0 + r / lo.max(1e-30);
+                Aabb::centred(self.hi3(radii).map(|v| v * grow))
+            }
             Node::Plane { n, d } => {
                 // An axis-aligned plane bounds a half-space; any other, everything.
                 let mut b = Aabb::infinite();
@@ -153,21 +176,26 @@ impl<'a> Bounds<'a> {
                     && (0..3).all(|i| i == axis || n[i] == 0.0)
                 {
                     if n[axis] > 0.0 {
-                        b.hi[axis] = d;
+                        b.hi[axis] = d + r;
                     } else {
-                        b.lo[axis] = -d;
+                        b.lo[axis] = -d - r;
                     }
                 }
                 b
             }
             Node::Torus { major, minor, axis } => {
-                let (r, t) = (self.hi(major), self.hi(minor));
-                Self::along(axis, t, r + t)
+                let (big, t) = (self.hi(major), self.hi(minor) + r);
+                Self::along(axis, t, big + t)
             }
-            Node::Cylinder { r, h, axis } => Self::along(axis, self.hi(h), self.hi(r)),
-            Node::Capsule { r, h, axis } => Self::along(axis, self.hi(h) + self.hi(r), self.hi(r)),
+            Node::Cylinder { r: radius, h, axis } => {
+                Self::along(axis, self.hi(h), self.hi(radius)).expand(r)
+            }
+            Node::Capsule { r: radius, h, axis } => {
+                let c = self.hi(radius) + r;
+                Self::along(axis, self.hi(h) + c, c)
+            }
             Node::Transform { m, t, child } => {
-                let c = self.of(child);
+                let c = self.level(child, r);
                 if !c.is_finite() && m.iter().zip(IDENTITY).all(|(&e, i)| pool.known_is(e, i)) {
                     // Translation of an unbounded child: shift the finite sides only.
                     let t = t.map(|e| pool.range(e));
@@ -205,19 +233,11 @@ impl<'a> Bounds<'a> {
                         }
                         out
                     }
-                    None => {
-                        // A moving rotation: bound by the sphere around the moving centre.
-                        let r = c.radius()
-                            + t.iter()
-                                .map(|&e| pool.max_abs(e).powi(2))
-                                .sum::<f32>()
-                                .sqrt();
-                        Aabb::centred([r; 3])
-                    }
+                    None => moving_rigid(pool, &m, &t, &c),
                 }
             }
             Node::Scale { s, child } => {
-                let c = self.of(child);
+                let c = self.level(child, r / pool.range(s).lo);
                 let k = self.hi(s);
                 Aabb {
                     lo: c.lo.map(|v| v * k),
@@ -225,7 +245,8 @@ impl<'a> Bounds<'a> {
                 }
             }
             Node::Stretch { s, child } => {
-                let c = self.of(child);
+                let least = s.map(|e| pool.range(e).lo).into_iter().fold(INF, f32::min);
+                let c = self.level(child, r / least);
                 let k = self.hi3(s);
                 Aabb {
                     lo: [0, 1, 2].map(|i| c.lo[i] * k[i]),
@@ -234,30 +255,30 @@ impl<'a> Bounds<'a> {
             }
             Node::Union(c) => c
                 .iter()
-                .map(|&c| self.of(c))
+                .map(|&c| self.level(c, r))
                 .reduce(|a, b| a.union(&b))
                 .unwrap_or(Aabb::infinite()),
             Node::SmoothUnion { k, children } => {
+                // The smooth minimum is at most k / 4 below the minimum.
                 let grow = self.hi(k) * 0.25;
                 children
                     .iter()
-                    .map(|&c| self.of(c))
+                    .map(|&c| self.level(c, r + grow))
                     .reduce(|a, b| a.union(&b))
                     .unwrap_or(Aabb::infinite())
-                    .expand(grow)
             }
             Node::Intersection(c) | Node::SmoothIntersection { children: c, .. } => c
                 .iter()
-                .map(|&c| self.of(c))
+                .map(|&c| self.level(c, r))
                 .reduce(|a, b| a.intersect(&b))
                 .unwrap_or(Aabb::infinite()),
             Node::Difference(c) | Node::SmoothDifference { children: c, .. } => {
-                c.first().map_or(Aabb::infinite(), |&c| self.of(c))
+                c.first().map_or(Aabb::infinite(), |&c| self.level(c, r))
             }
-            Node::Round { r, child } => self.of(child).expand(self.hi(r)),
-            Node::Onion { t, child } => self.of(child).expand(self.hi(t)),
-            Node::Repeat { period, child } => {
-                let mut c = self.of(child);
+            Node::Round { r: radius, child } => self.level(child, r + self.hi(radius)),
+            Node::Onion { t, child } => self.level(child, r + self.hi(t)),
+            Node::Repeat { period, child, .. } => {
+                let mut c = self.level(child, r);
                 for (i, &p) in period.iter().enumerate() {
                     if !pool.known_is(p, 0.0) {
                         c.lo[i] = -INF;
@@ -270,8 +291,9 @@ impl<'a> Bounds<'a> {
                 period,
                 count,
                 child,
+                ..
             } => {
-                let c = self.of(child);
+                let c = self.level(child, r);
                 let p = self.hi3(period);
                 let reach = [0, 1, 2].map(|i| (count[i] as f32 - 1.0) * 0.5 * p[i]);
                 Aabb {
@@ -280,7 +302,7 @@ impl<'a> Bounds<'a> {
                 }
             }
             Node::Mirror { axes, child } => {
-                let c = self.of(child);
+                let c = self.level(child, r);
                 let mut out = c;
                 for (i, &folded) in axes.iter().enumerate() {
                     if folded {
@@ -295,13 +317,13 @@ impl<'a> Bounds<'a> {
             // unfolded program is corrected exactly like its folded twin.
             Node::Twist {
                 rate, curve, child, ..
-            } if pool.known_is(rate, 0.0) && pool.known_is(curve, 0.0) => self.of(child),
+            } if pool.known_is(rate, 0.0) && pool.known_is(curve, 0.0) => self.level(child, r),
             Node::Taper {
                 base, rate, child, ..
-            } if pool.known_is(base, 1.0) && pool.known_is(rate, 0.0) => self.of(child),
-            Node::Bend { rate, child } if pool.known_is(rate, 0.0) => self.of(child),
+            } if pool.known_is(base, 1.0) && pool.known_is(rate, 0.0) => self.level(child, r),
+            Node::Bend { rate, child } if pool.known_is(rate, 0.0) => self.level(child, r),
             Node::Twist { axis, child, .. } => {
-                let c = self.of(child);
+                let c = self.level(child, r);
                 let a = axis as usize;
                 let r = c.radius_about(a);
                 let mut out = Aabb::centred([r; 3]);
@@ -315,7 +337,7 @@ impl<'a> Bounds<'a> {
                 rate,
                 child,
             } => {
-                let c = self.of(child);
+                let c = self.level(child, r);
                 let a = axis as usize;
                 let f_min = taper_factor_min(pool, base, rate, c.lo[a], c.hi[a]);
                 let mut out = c;
@@ -327,22 +349,63 @@ impl<'a> Bounds<'a> {
                 out
             }
             Node::Bend { child, .. } => {
-                let c = self.of(child);
+                let c = self.level(child, r);
                 let r = c.radius_about(2);
                 Aabb {
                     lo: [-r, -r, c.lo[2]],
                     hi: [r, r, c.hi[2]],
                 }
             }
-            Node::Lipschitz { child, .. } | Node::Paint { child, .. } | Node::Def { child, .. } => {
-                self.of(child)
-            }
-            Node::Guard { lo, hi, .. } | Node::Bounded { lo, hi, .. } => Aabb {
+            Node::Paint { child, .. } | Node::Def { child, .. } => self.level(child, r),
+            // Both are at least the distance to their box.
+            Node::Corrected { lo, hi, .. } | Node::Bounded { lo, hi, .. } => Aabb {
                 lo: lo.map(f32::from_bits),
                 hi: hi.map(f32::from_bits),
-            },
+            }
+            .expand(r),
         }
     }
+}
+
+/// The bound of `p = mᵀ (q - t)` for `q` in `c`, where `m` (a rotation) or `t` moves: each
+/// coordinate's interval over all times, within the sphere the moving child sweeps, and
+/// within its radius about a coordinate axis the rotation keeps fixed.
+fn moving_rigid(pool: &ExprPool, m: &[E; 9], t: &V3, c: &Aabb) -> Aabb {
+    let t = t.map(|e| pool.range(e));
+    // q - t, per child axis.
+    let d = [0, 1, 2].map(|k| (c.lo[k] - t[k].hi, c.hi[k] - t[k].lo));
+    let shifted = Aabb {
+        lo: d.map(|x| x.0),
+        hi: d.map(|x| x.1),
+    };
+    let sphere = shifted.radius();
+    // A coordinate axis `k` the rotation keeps: m's row and column k are the unit vector.
+    let kept = (0..3).find(|&k| {
+        (0..3).all(|j| {
+            let v = if j == k { 1.0 } else { 0.0 };
+            pool.known_is(m[k * 3 + j], v) && pool.known_is(m[j * 3 + k], v)
+        })
+    });
+    let mut out = Aabb {
+        lo: [0.0; 3],
+        hi: [0.0; 3],
+    };
+    for i in 0..3 {
+        let (mut lo, mut hi) = (0.0f32, 0.0f32);
+        for k in 0..3 {
+            let r = pool.range(m[k * 3 + i]);
+            let products = [r.lo * d[k].0, r.lo * d[k].1, r.hi * d[k].0, r.hi * d[k].1];
+            lo += products.into_iter().fold(INF, f32::min);
+            hi += products.into_iter().fold(-INF, f32::max);
+        }
+        let reach = match kept {
+            Some(k) if k != i => shifted.radius_about(k),
+            _ => sphere,
+        };
+        out.lo[i] = lo.max(-reach);
+        out.hi[i] = hi.min(reach);
+    }
+    out
 }
 
 const IDENTITY: [f32; 9] = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];

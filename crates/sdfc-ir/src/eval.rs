@@ -4,6 +4,7 @@
 use glam::{Vec2, Vec3, Vec3Swizzles};
 
 use crate::expr::{E, V3};
+use crate::lipschitz::{Stretch, corrected};
 use crate::node::{N, Node};
 use crate::program::{Program, Texture};
 
@@ -114,6 +115,12 @@ impl<'a> Frame<'a> {
                 if let Some(d) = self.leaf(node, p) {
                     return d;
                 }
+                if let Some((cells, child)) = self.cells(node, p) {
+                    return cells
+                        .into_iter()
+                        .map(|q| self.distance_of(child, q))
+                        .fold(f32::INFINITY, f32::min);
+                }
                 let (q, child) = self.space(node, p).expect("non-leaf nodes map space");
                 self.post(node, p, self.distance_of(child, q))
             }
@@ -213,7 +220,7 @@ impl<'a> Frame<'a> {
             }
             Node::Scale { s, child } => (p / self.e(s), child),
             Node::Stretch { s, child } => (p / self.v(s), child),
-            Node::Repeat { period, child } => {
+            Node::Repeat { period, child, .. } => {
                 let s = self.v(period);
                 let q = Vec3::from(std::array::from_fn::<f32, 3, _>(|i| {
                     if s[i] > 0.0 {
@@ -228,6 +235,7 @@ impl<'a> Frame<'a> {
                 period,
                 count,
                 child,
+                ..
             } => {
                 let s = self.v(period);
                 let q = Vec3::from(std::array::from_fn::<f32, 3, _>(|i| {
@@ -279,13 +287,52 @@ impl<'a> Frame<'a> {
             }
             Node::Round { child, .. }
             | Node::Onion { child, .. }
-            | Node::Lipschitz { child, .. }
-            | Node::Guard { child, .. }
+            | Node::Corrected { child, .. }
             | Node::Bounded { child, .. }
             | Node::Paint { child, .. }
             | Node::Def { child, .. } => (p, child),
             _ => return None,
         })
+    }
+
+    /// For a repetition with neighbour axes: every point its child is evaluated at (the own
+    /// cell's, and each combination with the neighbouring cell on the point's side), in the
+    /// shaders' order; `None` for every other node.
+    fn cells(&self, node: &Node, p: Vec3) -> Option<(Vec<Vec3>, N)> {
+        let (near, child) = match *node {
+            Node::Repeat { near, child, .. } | Node::RepeatLimited { near, child, .. }
+                if near.contains(&true) =>
+            {
+                (near, child)
+            }
+            _ => return None,
+        };
+        let (own, _) = self.space(node, p)?;
+        let neighbour = Vec3::from(std::array::from_fn::<f32, 3, _>(|i| {
+            if !near[i] {
+                return own[i];
+            }
+            match *node {
+                Node::RepeatLimited { period, count, .. } => {
+                    repeat_limited_near(p[i], self.e(period[i]), count[i] as f32)
+                }
+                Node::Repeat { period, .. } => repeat_near(own[i], self.e(period[i])),
+                _ => own[i],
+            }
+        }));
+        let axes: Vec<usize> = (0..3).filter(|&i| near[i]).collect();
+        let cells = (0..1u32 << axes.len())
+            .map(|mask| {
+                let mut q = own;
+                for (bit, &i) in axes.iter().enumerate() {
+                    if mask >> bit & 1 == 1 {
+                        q[i] = neighbour[i];
+                    }
+                }
+                q
+            })
+            .collect();
+        Some((cells, child))
     }
 
     /// For nodes with one child: the node's distance from the child's.
@@ -295,17 +342,17 @@ impl<'a> Frame<'a> {
             Node::Stretch { s, .. } => d * self.v(s).min_element(),
             Node::Round { r, .. } => d - self.e(r),
             Node::Onion { t, .. } => d.abs() - self.e(t),
-            Node::Lipschitz { divisor, .. } => d / f32::from_bits(divisor),
+            Node::Corrected { lc, lo, hi, child } => {
+                let warp = self.program.graph.node(child);
+                let (centre, half) = crate::node::box_centre_half(lo, hi);
+                // Lowering only corrects warps; anything else needs no step solving.
+                Stretch::of(warp, p.to_array(), |e| self.e(e))
+                    .map_or(d, |st| corrected(d, f32::from_bits(lc), &st))
+                    .max(sd_box(p - Vec3::from(centre), Vec3::from(half)))
+            }
             Node::Bounded { lo, hi, .. } => {
                 let (centre, half) = crate::node::box_centre_half(lo, hi);
                 d.max(sd_box(p - Vec3::from(centre), Vec3::from(half)))
-            }
-            Node::Guard { lo, hi, pad, .. } => {
-                let (lo, hi) = (
-                    Vec3::from(lo.map(f32::from_bits)),
-                    Vec3::from(hi.map(f32::from_bits)),
-                );
-                guard(p, lo, hi, f32::from_bits(pad), d)
             }
             _ => d,
         }
@@ -381,6 +428,15 @@ impl<'a> Frame<'a> {
                         surface: self.surface(material, world),
                     };
                 }
+                if let Some((cells, child)) = self.cells(node, p) {
+                    // The nearest copy's surface, as the shaders pick it.
+                    let q = cells
+                        .into_iter()
+                        .map(|q| (self.distance_of(child, q), q))
+                        .fold((f32::INFINITY, p), |a, b| if b.0 < a.0 { b } else { a })
+                        .1;
+                    return self.sample_of(child, q, world, material);
+                }
                 let (q, child) = self.space(node, p).expect("non-leaf nodes map space");
                 let s = self.sample_of(child, q, world, material);
                 Sample {
@@ -435,6 +491,32 @@ impl<'a> Frame<'a> {
     }
 }
 
+/// A cell-local coordinate `q` (period `s`) seen from the neighbouring cell on its side.
+pub fn repeat_near(q: f32, s: f32) -> f32 {
+    q - s * glsl_sign(q)
+}
+
+/// Coordinate `x` seen from the neighbouring one of `n` cells of size `s` on its side
+/// (clamped to the row, so the ends add no copies).
+pub fn repeat_limited_near(x: f32, s: f32, n: f32) -> f32 {
+    let c = (n - 1.0) * 0.5;
+    let id = (x / s + c).round_ties_even().clamp(0.0, n - 1.0);
+    let q = x - s * (id - c);
+    let other = (id + glsl_sign(q)).clamp(0.0, n - 1.0);
+    x - s * (other - c)
+}
+
+/// GLSL's and WGSL's `sign`: 0 at 0.
+fn glsl_sign(x: f32) -> f32 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
 /// The exact box distance.
 pub fn sd_box(p: Vec3, h: Vec3) -> f32 {
     let q = p.abs() - h;
@@ -467,13 +549,6 @@ pub fn rotate_across(p: Vec3, a: usize, angle: f32) -> Vec3 {
     q[i] = c * p[i] - s * p[j];
     q[j] = s * p[i] + c * p[j];
     q
-}
-
-/// The guard `max(b, min(d, 2 pad - b))`, `b` the distance to the box `lo..hi`.
-pub fn guard(p: Vec3, lo: Vec3, hi: Vec3, pad: f32, d: f32) -> f32 {
-    let centre = (lo + hi) * 0.5;
-    let b = sd_box(p - centre, (hi - lo) * 0.5);
-    b.max(d.min(2.0 * pad - b))
 }
 
 /// Task 3's band colour at distance `d`.

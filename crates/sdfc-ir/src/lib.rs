@@ -9,10 +9,11 @@ pub mod lipschitz;
 mod lower;
 pub mod node;
 pub mod passes;
+pub mod symmetry;
 mod program;
 pub mod visit;
 
-pub use lower::{DEFAULT_LIGHT, Options, lower};
+pub use lower::{DEFAULT_LIGHT, Options, focus_bound, lower};
 pub use program::*;
 
 /// Lowers a loaded scene with the default (optimising) options.

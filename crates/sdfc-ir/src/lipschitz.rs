@@ -42,6 +42,112 @@ pub fn warp_factor(pool: &ExprPool, node: &Node, region: &Aabb) -> Option<f32> {
     }
 }
 
+/// How much a warp can stretch space within `s` of a point, as a function of `s`:
+/// `G(s) = shear_norm(d0 + d1·s, (alpha + beta·s)·(rho + s))`. Each warp fills it in from the
+/// point it sees ([`Stretch::of`]); moving within `δ` of the point never raises `G(s)` above
+/// `G(s + δ)`, which is what makes the corrected field 1-Lipschitz.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stretch {
+    /// The diagonal stretch at the point.
+    pub d0: f32,
+    /// How fast the diagonal stretch can grow per unit of distance.
+    pub d1: f32,
+    /// The rotation or taper rate along the axis at the point.
+    pub alpha: f32,
+    /// How fast that rate can grow per unit of distance.
+    pub beta: f32,
+    /// The point's distance from the warp axis.
+    pub rho: f32,
+}
+
+impl Stretch {
+    /// The stretch of `warp` (a twist, taper or bend, its parameters evaluated by `e`) at the
+    /// point `p` it sees; `None` for any other node.
+    pub fn of(warp: &Node, p: [f32; 3], e: impl Fn(crate::expr::E) -> f32) -> Option<Stretch> {
+        let across = |a: usize| {
+            let (i, j) = ((a + 1) % 3, (a + 2) % 3);
+            p[i].hypot(p[j])
+        };
+        Some(match *warp {
+            Node::Twist {
+                axis, rate, curve, ..
+            } => {
+                let a = axis as usize;
+                Stretch {
+                    d0: 1.0,
+                    d1: 0.0,
+                    alpha: (e(rate) + 2.0 * e(curve) * p[a]).abs(),
+                    beta: 2.0 * e(curve).abs(),
+                    rho: across(a),
+                }
+            }
+            Node::Taper {
+                axis, base, rate, ..
+            } => {
+                let a = axis as usize;
+                Stretch {
+                    d0: (e(base) + e(rate) * p[a]).abs(),
+                    d1: e(rate).abs(),
+                    alpha: e(rate).abs(),
+                    beta: 0.0,
+                    rho: across(a),
+                }
+            }
+            Node::Bend { rate, .. } => Stretch {
+                d0: 1.0 + e(rate).abs() * across(2),
+                d1: e(rate).abs(),
+                alpha: 0.0,
+                beta: 0.0,
+                rho: 0.0,
+            },
+            _ => return None,
+        })
+    }
+
+    /// `G(s)` and its derivative.
+    pub fn at(&self, s: f32) -> (f32, f32) {
+        let d = self.d0 + self.d1 * s;
+        let x = self.alpha + self.beta * s;
+        let y = self.rho + s;
+        let a = x * y;
+        let da = self.beta * y + x;
+        let big = d * d + a * a + 1.0;
+        let q = (big * big - 4.0 * d * d).max(1e-12).sqrt();
+        let g = ((big + q) * 0.5).sqrt();
+        let dg2 = d * self.d1 * (1.0 + (big - 2.0) / q) + a * da * (1.0 + big / q);
+        (g, dg2 / (2.0 * g))
+    }
+}
+
+/// Newton steps from above towards the root of `s · G(s) = |d|`.
+pub const CORRECTION_STEPS: usize = 4;
+
+/// A warped distance `d` made a valid, 1-Lipschitz bound: the largest step `s` (with `d`'s
+/// sign) for which `s · lc · G(s) <= |d|` is certain. Newton's method from above on this
+/// convex equation stays above the root, and `|d| / (lc · G(upper))` is below it.
+pub fn corrected(d: f32, lc: f32, st: &Stretch) -> f32 {
+    let dd = d.abs();
+    if !dd.is_finite() {
+        return d;
+    }
+    let g = |s: f32| {
+        let (g, dg) = st.at(s);
+        (lc * g, lc * dg)
+    };
+    let mut s = dd / g(0.0).0;
+    let (mut gs, mut dgs) = g(s);
+    for _ in 0..CORRECTION_STEPS {
+        let next = s - (s * gs - dd) / (gs + s * dgs);
+        let (gn, dgn) = g(next);
+        // Rounding may cross the root: keep the last point known to be above it.
+        if next * gn < dd {
+            break;
+        }
+        (s, gs, dgs) = (next, gn, dgn);
+    }
+    (dd / gs).copysign(d)
+}
+
 /// The Lipschitz bound of `n`'s field, as analysed from the graph.
 pub fn lipschitz(graph: &Graph, pool: &ExprPool, bounds: &mut Bounds, n: N) -> f32 {
     let node = graph.node(n);
@@ -58,10 +164,8 @@ pub fn lipschitz(graph: &Graph, pool: &ExprPool, bounds: &mut Bounds, n: N) -> f
             let region = bounds.of(n);
             l * warp_factor(pool, node, &region).unwrap_or(f32::INFINITY)
         }
-        Node::Lipschitz { divisor, child } => {
-            lipschitz(graph, pool, bounds, *child) / f32::from_bits(*divisor)
-        }
-        Node::Guard { child, .. } => lipschitz(graph, pool, bounds, *child).max(1.0),
+        // The correction makes any warp 1-Lipschitz, whatever its child's bound (`lc`).
+        Node::Corrected { .. } => 1.0,
         _ if children.is_empty() => 1.0,
         _ => child_max(bounds),
     }

@@ -46,6 +46,7 @@ pub fn lower(
         defs: vec![],
         def_index: HashMap::new(),
         materials: vec![],
+        material_names: vec![],
         origins: HashMap::new(),
         line_starts: source.match_indices('\n').map(|(i, _)| i).collect(),
     };
@@ -106,6 +107,9 @@ struct Lowerer<'a> {
     defs: Vec<Definition>,
     def_index: HashMap<String, usize>,
     materials: Vec<(String, Material)>,
+    /// Every material's name in index order, known before any texture is lowered, so a
+    /// definition that a texture measures may itself be painted with any material.
+    material_names: Vec<String>,
     origins: HashMap<N, Origin>,
     line_starts: Vec<usize>,
 }
@@ -453,7 +457,12 @@ impl Lowerer<'_> {
                 let child = self.tree(child)?;
                 let p = self.vector(period);
                 self.fits_cell(child, p, None, period.span, tree.span)?;
-                Node::Repeat { period: p, child }
+                let repeated = p.map(|e| !self.pool.known_is(e, 0.0));
+                Node::Repeat {
+                    period: p,
+                    near: self.near(child, repeated),
+                    child,
+                }
             }
             S::RepeatLimited {
                 period,
@@ -466,6 +475,7 @@ impl Lowerer<'_> {
                 Node::RepeatLimited {
                     period: p,
                     count: count.value,
+                    near: self.near(child, count.value.map(|c| c > 1)),
                     child,
                 }
             }
@@ -522,9 +532,9 @@ impl Lowerer<'_> {
             S::Material { name, child } => {
                 let child = self.tree(child)?;
                 let index = self
-                    .materials
+                    .material_names
                     .iter()
-                    .position(|(n, _)| *n == name.value)
+                    .position(|n| *n == name.value)
                     .expect("checked: material exists");
                 Node::Paint {
                     material: index as u32,
@@ -543,6 +553,13 @@ impl Lowerer<'_> {
             }
         };
         Ok(self.build(node))
+    }
+
+    /// The repeated axes on which `child` is not mirror-symmetric, where repetition must
+    /// evaluate the neighbouring cell too.
+    fn near(&self, child: N, repeated: [bool; 3]) -> [bool; 3] {
+        let mut sym = crate::symmetry::Symmetry::new(&self.graph, &self.pool);
+        [0, 1, 2].map(|i| repeated[i] && !sym.about(child, i))
     }
 
     /// Repetition is a valid bound only if the child stays inside its cell on repeated axes.
@@ -595,7 +612,8 @@ impl Lowerer<'_> {
         Ok(())
     }
 
-    /// Divides a warp by its Lipschitz bound and guards it with its bounding box.
+    /// Makes a warp a valid bound: its distance is solved for a safe step from the warp's
+    /// local stretch ([`Node::Corrected`]), and is at least the distance to its bounding box.
     fn correct(&mut self, warp: N, child: N, tree: &Tree) -> Result<N, Diagnostic> {
         let mut bounds = Bounds::new(&self.graph, &self.pool);
         let child_bound = bounds.of(child);
@@ -639,18 +657,25 @@ impl Lowerer<'_> {
             )
             .with_help("use a smaller rate"));
         }
-        if l <= 1.0 {
+        if !matches!(
+            self.graph.node(warp),
+            Node::Twist { .. } | Node::Taper { .. } | Node::Bend { .. }
+        ) {
+            // Folded away (an identity warp): nothing to correct.
             return Ok(warp);
         }
-        let lip = self.build(Node::Lipschitz {
-            divisor: l.to_bits(),
-            child: warp,
-        });
-        Ok(self.build(Node::Guard {
+        Ok(self.build(Node::Corrected {
+            lc: lipschitz(
+                &self.graph,
+                &self.pool,
+                &mut Bounds::new(&self.graph, &self.pool),
+                child,
+            )
+            .max(1.0)
+            .to_bits(),
             lo: b.lo.map(f32::to_bits),
             hi: b.hi.map(f32::to_bits),
-            pad: pad.to_bits(),
-            child: lip,
+            child: warp,
         }))
     }
 
@@ -667,6 +692,7 @@ impl Lowerer<'_> {
                 all.push((k.value.clone(), m.clone()));
             }
         }
+        self.material_names = all.iter().map(|(n, _)| n.clone()).collect();
         for (name, m) in all {
             let texture = match &m.texture {
                 None => None,
@@ -730,6 +756,16 @@ impl Lowerer<'_> {
         };
         let focus = focus_bound(&self.graph, &self.pool, root);
         let mut cameras = presets(&focus);
+        if let Some((name, _)) = cameras.iter().find(|(_, c)| !c.is_finite()) {
+            return Err(value_error(
+                s.root.span,
+                format!(
+                    "the scene is too large to frame: the `{name}` camera would sit beyond the largest 32-bit float"
+                ),
+            )
+            .with_label("this shape's bound reaches too far")
+            .with_help("keep sizes and offsets well below 1e18"));
+        }
         for (k, c) in &s.cameras.0 {
             let cam = Camera {
                 position: self.constant3(&c.position, "position")?,
@@ -859,7 +895,7 @@ impl Lowerer<'_> {
 pub const DEFAULT_LIGHT: [f32; 3] = [6.0, 10.0, 8.0];
 
 /// The bound of the finite part of the scene, which the preset cameras frame.
-fn focus_bound(graph: &Graph, pool: &ExprPool, root: N) -> Aabb {
+pub fn focus_bound(graph: &Graph, pool: &ExprPool, root: N) -> Aabb {
     let mut bounds = Bounds::new(graph, pool);
     let mut finite: Option<Aabb> = None;
     let mut stack = vec![root];
@@ -890,9 +926,16 @@ fn focus_bound(graph: &Graph, pool: &ExprPool, root: N) -> Aabb {
 /// The `front`, `top` and `angled` cameras, framing `focus` with a 45° field of view.
 fn presets(focus: &Aabb) -> Vec<(String, Camera)> {
     let (c, h) = focus.centre_half();
-    let radius = (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]).sqrt().max(0.5);
+    // In f64: the squared half-extents of a huge (but representable) scene overflow f32.
+    let radius = h
+        .iter()
+        .map(|&x| f64::from(x).powi(2))
+        .sum::<f64>()
+        .sqrt()
+        .max(0.5) as f32;
     let fov = 45f32.to_radians();
-    let dist = radius / (fov * 0.5).sin() * 0.85;
+    // 5 % beyond the distance at which the bounding sphere just fills the view.
+    let dist = radius / (fov * 0.5).sin() * 1.05;
     let at = |d: [f32; 3]| {
         let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
         Camera {

@@ -52,12 +52,19 @@ pub enum Node {
     Round { r: E, child: N },
     /// `|f(p)| - t`.
     Onion { t: E, child: N },
-    /// Infinite repetition; a zero period leaves that axis alone.
-    Repeat { period: V3, child: N },
-    /// Repetition with `count` copies per axis, centred.
+    /// Infinite repetition; a zero period leaves that axis alone. On the `near` axes the
+    /// neighbouring cell on the point's side is evaluated too, because the child is not
+    /// mirror-symmetric there and that copy may be nearer than the own cell's.
+    Repeat {
+        period: V3,
+        near: [bool; 3],
+        child: N,
+    },
+    /// Repetition with `count` copies per axis, centred; `near` as for [`Node::Repeat`].
     RepeatLimited {
         period: V3,
         count: [u32; 3],
+        near: [bool; 3],
         child: N,
     },
     /// Folds the sign of the marked axes.
@@ -78,14 +85,14 @@ pub enum Node {
     },
     /// Rotation in the xy plane by `rate * x` radians.
     Bend { rate: E, child: N },
-    /// `f(p) / divisor`: the compiler's Lipschitz correction (stored as bits).
-    Lipschitz { divisor: u32, child: N },
-    /// `max(b, min(f, 2 pad - b))` with `b` the distance to the box `lo..hi`: keeps a corrected
-    /// warp a valid bound far from the box, where its correction does not hold.
-    Guard {
+    /// A warp (`child` is a [`Node::Twist`], [`Node::Taper`] or [`Node::Bend`]) made a valid,
+    /// 1-Lipschitz bound: the warped distance `d` becomes the step `s` solving
+    /// `s · G(s) = |d|`, `G(s)` the warp's stretch within `s` of the point times the child's
+    /// own bound `lc` (bits), and is then at least the distance to the box `lo..hi` (bits).
+    Corrected {
+        lc: u32,
         lo: [u32; 3],
         hi: [u32; 3],
-        pad: u32,
         child: N,
     },
     /// A child whose zero set lies inside the box `lo..hi` (stored as bits). As a union's
@@ -117,8 +124,7 @@ impl Node {
             | Node::Twist { child, .. }
             | Node::Taper { child, .. }
             | Node::Bend { child, .. }
-            | Node::Lipschitz { child, .. }
-            | Node::Guard { child, .. }
+            | Node::Corrected { child, .. }
             | Node::Bounded { child, .. }
             | Node::Paint { child, .. }
             | Node::Def { child, .. } => vec![*child],
@@ -159,8 +165,7 @@ impl Node {
             Node::Twist { .. } => "twist",
             Node::Taper { .. } => "taper",
             Node::Bend { .. } => "bend",
-            Node::Lipschitz { .. } => "Lipschitz correction",
-            Node::Guard { .. } => "bound guard",
+            Node::Corrected { .. } => "warp correction",
             Node::Bounded { .. } => "bounding box",
             Node::Paint { .. } => "material",
             Node::Def { .. } => "definition",
@@ -184,8 +189,7 @@ impl Node {
             | Node::Twist { child, .. }
             | Node::Taper { child, .. }
             | Node::Bend { child, .. }
-            | Node::Lipschitz { child, .. }
-            | Node::Guard { child, .. }
+            | Node::Corrected { child, .. }
             | Node::Bounded { child, .. }
             | Node::Paint { child, .. }
             | Node::Def { child, .. } => *child = kids[0],

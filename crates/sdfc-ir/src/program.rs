@@ -280,6 +280,17 @@ pub struct Camera {
     pub fov_y: f32,
 }
 
+impl Camera {
+    /// Whether every number is finite, so the printers can write it.
+    pub fn is_finite(&self) -> bool {
+        self.position
+            .iter()
+            .chain(&self.target)
+            .chain([&self.fov_y])
+            .all(|v| v.is_finite())
+    }
+}
+
 /// The background.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Background {

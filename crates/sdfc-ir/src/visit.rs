@@ -38,8 +38,7 @@ pub fn exprs_of(node: &Node, out: &mut Vec<E>) {
         | Node::Intersection(_)
         | Node::Difference(_)
         | Node::Mirror { .. }
-        | Node::Lipschitz { .. }
-        | Node::Guard { .. }
+        | Node::Corrected { .. }
         | Node::Bounded { .. }
         | Node::Paint { .. }
         | Node::Def { .. } => {}

@@ -56,8 +56,16 @@ fn point() -> impl Strategy<Value = Vec3> {
     (-8.0f32..8.0, -8.0f32..8.0, -8.0f32..8.0).prop_map(|(x, y, z)| Vec3::new(x, y, z))
 }
 
+/// The number of cases: `default`, or `PROPTEST_CASES` for the long exploration run.
+fn cases(default: u32) -> u32 {
+    std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(2000))]
+    #![proptest_config(ProptestConfig::with_cases(cases(2000)))]
 
     #[test]
     fn every_field_is_a_valid_distance_bound(shape in 0..SHAPES.len(), a in point(), dir in point(), len in 0.001f32..3.0) {

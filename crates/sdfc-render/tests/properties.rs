@@ -117,8 +117,16 @@ fn point() -> impl Strategy<Value = Vec3> {
     (-6.0f32..6.0, -6.0f32..6.0, -6.0f32..6.0).prop_map(|(x, y, z)| Vec3::new(x, y, z))
 }
 
+/// The number of cases: `default`, or `PROPTEST_CASES` for the long exploration run.
+fn cases(default: u32) -> u32 {
+    std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(ProptestConfig::with_cases(cases(64)))]
 
     #[test]
     fn random_scenes_compile_validate_and_bound_distances(root in scene_node(), pts in proptest::collection::vec(point(), 8)) {

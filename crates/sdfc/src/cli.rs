@@ -156,6 +156,9 @@ pub enum Command {
         /// optionally `fs_steps`) instead of the generated shader, with the scene's camera.
         #[arg(long, value_name = "FILE.wgsl", conflicts_with_all = ["naive", "accel"])]
         shader: Option<String>,
+        /// The scene time in seconds (animated scenes' bounds and warps depend on it).
+        #[arg(long, default_value_t = 0.0)]
+        time: f32,
     },
     /// Render the tick's six tasks: TaskN.png and "fragment_shader - TaskN.glsl" (GLSL 3.30).
     Tasks {

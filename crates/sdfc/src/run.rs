@@ -238,7 +238,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             eprintln!("{}", render::animation_summary(&what, &images, fps));
             Ok(())
         }
-        Command::Bench { files, width, height, frames, device, accel, shader } => {
+        Command::Bench { files, width, height, frames, device, accel, shader, time } => {
             let accel = accel.resolve().map_err(Failure::Plain)?;
             let shader = match &shader {
                 Some(path) => Some(crate::bench::HandWritten::read(path)?),
@@ -246,7 +246,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             };
             for file in &files {
                 let program = compile_with(file, accel)?;
-                let req = Request { width, height, camera: program.cameras[program.screenshot_camera].1, time: 0.0, view: View::Shaded };
+                let req = Request { width, height, camera: program.cameras[program.screenshot_camera].1, time, view: View::Shaded };
                 let m = crate::bench::measure(file, &program, shader.as_ref(), &req, frames, device)?;
                 output::write(None, &format!("{}\n", m.json()))?;
             }

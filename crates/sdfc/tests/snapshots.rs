@@ -133,7 +133,7 @@ fn no_unused_prelude_items_are_emitted() {
         "sd_torus",
         "shadow_soft",
         "distance_bands",
-        "guard_box",
+        "warp_bound",
         "sample_smooth",
     ] {
         assert!(!text.contains(absent), "task 1 carries unused `{absent}`");

@@ -30,9 +30,6 @@ pub fn rule(pool: &mut ExprPool, _graph: &Graph, node: Node) -> Rewrite {
             base, rate, child, ..
         } if pool.is(base, 1.0) && zero(rate) => Rewrite::Replace(child),
         Node::Bend { rate, child } if zero(rate) => Rewrite::Replace(child),
-        Node::Lipschitz { divisor, child } if f32::from_bits(divisor) == 1.0 => {
-            Rewrite::Replace(child)
-        }
         Node::SmoothUnion { k, children } if zero(k) => single(Node::Union(children)),
         Node::SmoothIntersection { k, children } if zero(k) => single(Node::Intersection(children)),
         Node::SmoothDifference { k, children } if zero(k) => single(Node::Difference(children)),

@@ -14,6 +14,18 @@ pub fn rule(pool: &mut ExprPool, graph: &Graph, node: Node) -> Rewrite {
             child,
         } => match graph.node(child).clone() {
             // The inner child sees m2 (m1 p + t1) + t2.
+            // A moving rotation inside an offset stays apart: merged, its offset would move
+            // too, and the bound of the pair would become a sphere around the origin.
+            Node::Transform { m: m2, .. }
+                if m2.iter().any(|&e| pool.known(e).is_none())
+                    && t1.iter().any(|&e| !pool.known_is(e, 0.0)) =>
+            {
+                Rewrite::Keep(Node::Transform {
+                    m: m1,
+                    t: t1,
+                    child,
+                })
+            }
             Node::Transform {
                 m: m2,
                 t: t2,

@@ -1,0 +1,94 @@
+//! Mirror symmetry of a node's field about a coordinate plane through its origin. Repetition
+//! may evaluate only the point's own cell when its child is symmetric about the cell's
+//! planes (the nearest copy is then always the own cell's); otherwise it also evaluates the
+//! neighbouring cell on the point's side.
+
+use std::collections::HashMap;
+
+use crate::expr::ExprPool;
+use crate::node::{Graph, N, Node};
+
+/// Answers "is `f(p) = f(p with coordinate i negated)` for every p?", conservatively (false
+/// when unsure), caching per node and axis.
+pub struct Symmetry<'a> {
+    graph: &'a Graph,
+    pool: &'a ExprPool,
+    memo: HashMap<(N, usize), bool>,
+}
+
+impl<'a> Symmetry<'a> {
+    /// A symmetry analysis over `graph`.
+    pub fn new(graph: &'a Graph, pool: &'a ExprPool) -> Self {
+        Symmetry {
+            graph,
+            pool,
+            memo: HashMap::new(),
+        }
+    }
+
+    /// Whether `n`'s field is symmetric about the plane where coordinate `i` is 0.
+    pub fn about(&mut self, n: N, i: usize) -> bool {
+        if let Some(&v) = self.memo.get(&(n, i)) {
+            return v;
+        }
+        let v = self.compute(n, i);
+        self.memo.insert((n, i), v);
+        v
+    }
+
+    fn zero(&self, e: crate::expr::E) -> bool {
+        self.pool.known_is(e, 0.0)
+    }
+
+    fn compute(&mut self, n: N, i: usize) -> bool {
+        let pool = self.pool;
+        match self.graph.node(n).clone() {
+            Node::Sphere { .. }
+            | Node::Box { .. }
+            | Node::CheapBox { .. }
+            | Node::RoundBox { .. }
+            | Node::Torus { .. }
+            | Node::Cylinder { .. }
+            | Node::Capsule { .. }
+            | Node::Ellipsoid { .. } => true,
+            Node::Plane { n, .. } => self.zero(n[i]),
+            // f(p) = c(m p + t): reflecting p in plane i reflects the child's point in the
+            // plane normal to m's column i, which must be a coordinate plane j the child is
+            // symmetric about, with t_j = 0.
+            Node::Transform { m, t, child } => {
+                let column: Option<Vec<f32>> = (0..3).map(|r| pool.known(m[r * 3 + i])).collect();
+                let Some(column) = column else { return false };
+                let Some(j) = (0..3).find(|&j| column[j].abs() == 1.0) else {
+                    return false;
+                };
+                (0..3).all(|r| r == j || column[r] == 0.0) && self.zero(t[j]) && self.about(child, j)
+            }
+            Node::Scale { child, .. }
+            | Node::Stretch { child, .. }
+            | Node::Round { child, .. }
+            | Node::Onion { child, .. }
+            | Node::Paint { child, .. }
+            | Node::Def { child, .. }
+            | Node::Repeat { child, .. }
+            | Node::RepeatLimited { child, .. } => self.about(child, i),
+            Node::Mirror { axes, child } => axes[i] || self.about(child, i),
+            Node::Union(c) | Node::Intersection(c) | Node::Difference(c) => {
+                c.iter().all(|&c| self.about(c, i))
+            }
+            Node::SmoothUnion { children, .. }
+            | Node::SmoothIntersection { children, .. }
+            | Node::SmoothDifference { children, .. } => children.iter().all(|&c| self.about(c, i)),
+            // A twist turns the other way on the mirrored side, unless it is only curved.
+            Node::Twist {
+                axis, rate, child, ..
+            } => axis as usize == i && self.zero(rate) && self.about(child, i),
+            // A taper along `axis` scales the other coordinates, which commutes with their
+            // reflection.
+            Node::Taper { axis, child, .. } => axis as usize != i && self.about(child, i),
+            Node::Bend { child, .. } => i == 2 && self.about(child, i),
+            Node::Corrected { lo, hi, child, .. } | Node::Bounded { lo, hi, child } => {
+                f32::from_bits(lo[i]) == -f32::from_bits(hi[i]) && self.about(child, i)
+            }
+        }
+    }
+}

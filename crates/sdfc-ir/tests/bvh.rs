@@ -1,0 +1,54 @@
+//! The bounding-volume hierarchy never changes a shape: with `Accel::bounds` every scene's
+//! field has the flat field's sign everywhere and is never below it (boxes only raise
+//! values where they are sure no surface is nearer).
+
+use glam::Vec3;
+use sdfc_ir::eval::Frame;
+use sdfc_ir::{Accel, Options, Program, lower};
+
+fn program(root: &str, bounds: bool) -> Program {
+    let src = format!(
+        "Scene(root: Union([{root}, Material(name: \"floor\", child: Plane(offset: -6))]), materials: {{\"red\": (color: (1, 0.2, 0.2)), \"floor\": (color: (0.5, 0.5, 0.5))}})"
+    );
+    let scene = sdfc_scene::parse_str(&src).unwrap_or_else(|e| panic!("{root}: {e:?}"));
+    let accel = Accel {
+        bounds,
+        ..Accel::default()
+    };
+    lower(&scene, "t.ron", &src, "t", Options { optimize: true, accel })
+        .unwrap_or_else(|e| panic!("{root}: {e:?}"))
+}
+
+/// Compares the hierarchy's field with the flat one on a grid over -6..6.
+fn check(root: &str) {
+    let (boxed, flat) = (program(root, true), program(root, false));
+    let (f, g) = (Frame::new(&boxed, 0.3), Frame::new(&flat, 0.3));
+    const N: usize = 17;
+    for i in 0..N * N * N {
+        let p = Vec3::new((i % N) as f32, (i / N % N) as f32, (i / N / N) as f32)
+            / (N - 1) as f32
+            * 12.0
+            - 6.0;
+        let (a, v) = (f.distance(p), g.distance(p));
+        assert!(
+            a >= v - 1e-4 * (1.0 + v.abs()) && (a < 0.0) == (v < 0.0),
+            "{root} at {p}: hierarchy {a}, flat {v}"
+        );
+    }
+}
+
+#[test]
+fn the_hierarchy_keeps_every_shape() {
+    for root in [
+        // The property test's find (crates/sdfc-render/tests/properties.proptest-regressions).
+        "Round(radius: 0.54, child: Material(name: \"red\", child: Scale(by: 1.4, child: SmoothUnion(k: 0.1, children: [RoundBox(half_size: 0.2, radius: 0.06), Ellipsoid(radii: (0.2, 0.4, 2.2))]))))",
+        "Round(radius: 0.5, child: Union([Translate(by: (1, 0, 0), child: Ellipsoid(radii: (0.2, 0.4, 2.2))), Translate(by: (-1, 0, 0), child: Ellipsoid(radii: (2.2, 0.4, 0.2))), Sphere(radius: 0.3)]))",
+        "Onion(thickness: 0.2, child: Union([Translate(by: (1, 0, 0), child: Ellipsoid(radii: (0.3, 0.4, 2.2))), Translate(by: (-1, 0, 0), child: CheapBox(half_size: 0.5)), Sphere(radius: 0.3)]))",
+        "SmoothUnion(k: 0.8, children: [Union([Translate(by: (1, 0, 0), child: Ellipsoid(radii: (0.3, 0.4, 2.2))), Translate(by: (-1, 0, 0), child: CheapBox(half_size: 0.5))]), Sphere(radius: 0.6)])",
+        "SmoothDifference(k: 0.5, children: [Box(half_size: 2), Union([Ellipsoid(radii: (0.3, 0.4, 2.2)), Translate(by: (0, 2, 0), child: Ellipsoid(radii: (1, 0.3, 0.3)))])])",
+        "Scale(by: 1.5, child: Union([Ellipsoid(radii: (0.3, 0.4, 2.2)), Translate(by: (0, 2, 0), child: Ellipsoid(radii: (1, 0.3, 0.3)))]))",
+        "Material(name: \"red\", child: Union([Round(radius: 0.3, child: Ellipsoid(radii: (0.3, 0.4, 2.2))), Translate(by: (2, 0, 0), child: Onion(thickness: 0.1, child: Ellipsoid(radii: (1, 0.3, 0.3))))]))",
+    ] {
+        check(root);
+    }
+}

@@ -1,0 +1,127 @@
+//! Invariant 7: repetition of any child the checker accepts is a valid bound. For random
+//! asymmetric children (offset, rotated, unions of offset shapes) in random periods, the
+//! repeated field is never above the field of the union of explicit copies.
+
+use glam::Vec3;
+use proptest::prelude::*;
+use sdfc_ir::eval::Frame;
+use sdfc_ir::{Options, Program, lower};
+
+fn program(root: &str) -> Option<Program> {
+    let src = format!("Scene(root: {root})");
+    let scene = sdfc_scene::parse_str(&src).unwrap_or_else(|e| panic!("{root}: {e:?}"));
+    lower(&scene, "t.ron", &src, "t", Options::default()).ok()
+}
+
+/// `Repeat`/`RepeatLimited` of `child` against the union of its copies at `offsets`.
+fn compare(repeated: &str, child: &str, offsets: &[Vec3], pts: &[Vec3]) -> Result<(), String> {
+    let Some(rep) = program(repeated) else {
+        return Ok(()); // The checker refused it (the child does not fit its cell).
+    };
+    let copies: Vec<String> = offsets
+        .iter()
+        .map(|o| format!("Translate(by: ({}, {}, {}), child: {child})", o.x, o.y, o.z))
+        .collect();
+    let union = program(&format!("Union([{}])", copies.join(", "))).expect("copies compile");
+    let (f, g) = (Frame::new(&rep, 0.0), Frame::new(&union, 0.0));
+    for &p in pts {
+        let (a, b) = (f.distance(p), g.distance(p));
+        if a > b + 1e-4 * (1.0 + b.abs()) {
+            return Err(format!("{repeated} at {p}: {a} above the copies' {b}"));
+        }
+    }
+    Ok(())
+}
+
+fn child() -> impl Strategy<Value = String> {
+    let r = || (5u32..30).prop_map(|v| v as f32 * 0.01);
+    let o = || (-40i32..40).prop_map(|v| v as f32 * 0.01);
+    prop_oneof![
+        (o(), o(), r()).prop_map(|(x, y, r)| format!(
+            "Translate(by: ({x}, {y}, 0), child: Sphere(radius: {r}))"
+        )),
+        (r(), r(), 0i32..90).prop_map(|(a, b, d)| format!(
+            "Rotate(axis: (0, 0, 1), degrees: {d}, child: Box(half_size: ({a}, {b}, 0.2)))"
+        )),
+        (o(), o(), r(), o(), r()).prop_map(|(x, y, r, z, h)| format!(
+            "Union([Translate(by: ({x}, {y}, 0), child: Sphere(radius: {r})), Translate(by: ({z}, 0, {x}), child: Box(half_size: {h}))])"
+        )),
+        (o(), r(), 0i32..180).prop_map(|(x, r, d)| format!(
+            "Translate(by: ({x}, 0, 0), child: Rotate(axis: (1, 1, 0), degrees: {d}, child: Capsule(radius: {r}, half_height: 0.2)))"
+        )),
+    ]
+}
+
+fn point() -> impl Strategy<Value = Vec3> {
+    (-6.0f32..6.0, -6.0f32..6.0, -2.0f32..2.0).prop_map(|(x, y, z)| Vec3::new(x, y, z))
+}
+
+/// The number of cases: `default`, or `PROPTEST_CASES` for the long exploration run.
+fn cases(default: u32) -> u32 {
+    std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(cases(300)))]
+
+    #[test]
+    fn infinite_repetition_is_never_above_its_copies(c in child(), sx in 10u32..30, sy in 0u32..30, pts in proptest::collection::vec(point(), 16)) {
+        let (sx, sy) = (sx as f32 * 0.1, if sy < 10 { 0.0 } else { sy as f32 * 0.1 });
+        let mut offsets = vec![];
+        for i in -8..=8 {
+            for j in if sy > 0.0 { -8..=8 } else { 0..=0 } {
+                offsets.push(Vec3::new(i as f32 * sx, j as f32 * sy, 0.0));
+            }
+        }
+        let rep = format!("Repeat(period: ({sx}, {sy}, 0), child: {c})");
+        compare(&rep, &c, &offsets, &pts).map_err(TestCaseError::fail)?;
+    }
+
+    #[test]
+    fn limited_repetition_is_never_above_its_copies(c in child(), s in 10u32..30, n in 2u32..5, pts in proptest::collection::vec(point(), 16)) {
+        let s = s as f32 * 0.1;
+        let centre = (n as f32 - 1.0) * 0.5;
+        let offsets: Vec<Vec3> = (0..n).map(|i| Vec3::new((i as f32 - centre) * s, 0.0, 0.0)).collect();
+        let rep = format!("RepeatLimited(period: ({s}, 1, 1), count: ({n}, 1, 1), child: {c})");
+        compare(&rep, &c, &offsets, &pts).map_err(TestCaseError::fail)?;
+    }
+}
+
+#[test]
+fn an_offset_child_is_seen_from_the_next_cell() {
+    // The example: the copy spanning x in [2.1, 2.9] is 0.2 from (1.9, 0, 0).
+    let p = program(
+        "Repeat(period: (4, 0, 0), child: Translate(by: (-1.5, 0, 0), child: Sphere(radius: 0.4)))",
+    )
+    .unwrap();
+    let d = Frame::new(&p, 0.0).distance(Vec3::new(1.9, 0.0, 0.0));
+    assert!((d - 0.2).abs() < 1e-5, "{d}");
+}
+
+#[test]
+fn symmetric_children_take_the_one_cell_path() {
+    let near = |root: &str| {
+        let p = program(root).unwrap();
+        match p.graph.node(p.root) {
+            sdfc_ir::node::Node::Repeat { near, .. }
+            | sdfc_ir::node::Node::RepeatLimited { near, .. } => *near,
+            other => panic!("{root}: {other:?}"),
+        }
+    };
+    assert_eq!(near("Repeat(period: (8, 0, 8), child: Torus(major: 3, minor: 0.5))"), [false; 3]);
+    assert_eq!(
+        near("Repeat(period: (4, 4, 0), child: Translate(by: (0, 1, 0), child: Sphere(radius: 0.5)))"),
+        [false, true, false]
+    );
+    assert_eq!(
+        near("Repeat(period: 4, child: Rotate(axis: (0, 1, 0), degrees: 30, child: Box(half_size: 1)))"),
+        [true, false, true]
+    );
+    assert_eq!(
+        near("RepeatLimited(period: 3, count: (3, 1, 2), child: Mirror(axes: [X, Z], child: Translate(by: (0.5, 0, 0.5), child: Sphere(radius: 0.3))))"),
+        [false; 3]
+    );
+}
