@@ -4,6 +4,9 @@
 
 use std::io::IsTerminal;
 
+/// The temporary file an animation is encoded into.
+type File = std::io::BufWriter<std::fs::File>;
+
 use sdfc_render::Image;
 
 use crate::diagnostics::Failure;
@@ -94,33 +97,145 @@ pub fn write_still(dest: &Destination, img: &Image) -> Result<(), Failure> {
     }
 }
 
-/// Writes the frames of an animation shown at `fps` frames per second; returns what was
-/// written, for the summary.
-pub fn write_animation(dest: &Destination, frames: &[Image], fps: u32) -> Result<String, Failure> {
-    match dest {
-        Destination::Folder(dir) => {
-            std::fs::create_dir_all(dir)
-                .map_err(|e| Failure::Plain(format!("cannot create `{dir}`: {e}")))?;
-            let dir = dir.trim_end_matches('/');
-            for (i, img) in frames.iter().enumerate() {
-                let path = format!("{dir}/frame_{i:04}.png");
+/// An animation being written frame by frame, so no more than one frame is held in memory:
+/// numbered PNGs straight into their folder, or a GIF or APNG encoded into a temporary file
+/// that is renamed into place only when the last frame is in.
+pub struct Animation {
+    sink: Sink,
+    frames: usize,
+}
+
+enum Sink {
+    Folder(String),
+    Gif(Box<image::codecs::gif::GifEncoder<File>>, Temp),
+    Apng(Box<png::Writer<File>>, Temp),
+}
+
+impl Animation {
+    /// Starts writing `total` frames of `width`x`height` to `dest`, shown at `fps` frames per
+    /// second.
+    pub fn create(
+        dest: &Destination,
+        total: usize,
+        (width, height): (u32, u32),
+        fps: u32,
+    ) -> Result<Animation, Failure> {
+        let sink = match dest {
+            Destination::Folder(dir) => {
+                std::fs::create_dir_all(dir)
+                    .map_err(|e| Failure::Plain(format!("cannot create `{dir}`: {e}")))?;
+                Sink::Folder(dir.trim_end_matches('/').to_string())
+            }
+            Destination::File(path, format) => {
+                let (tmp, file) = Temp::create(path)?;
+                let fail = |e: String| cannot(path, e);
+                match format {
+                    Format::Gif => {
+                        let mut enc = image::codecs::gif::GifEncoder::new_with_speed(file, 10);
+                        enc.set_repeat(image::codecs::gif::Repeat::Infinite)
+                            .map_err(|e| fail(e.to_string()))?;
+                        Sink::Gif(Box::new(enc), tmp)
+                    }
+                    Format::Png => {
+                        let e = |e: png::EncodingError| fail(e.to_string());
+                        let mut enc = png::Encoder::new(file, width, height);
+                        enc.set_color(png::ColorType::Rgba);
+                        enc.set_depth(png::BitDepth::Eight);
+                        enc.set_animated(total as u32, 0).map_err(e)?;
+                        // APNG delays are a fraction of 16-bit parts: a frame lasts 1/fps s.
+                        enc.set_frame_delay(1, fps.clamp(1, u16::MAX as u32) as u16)
+                            .map_err(e)?;
+                        Sink::Apng(Box::new(enc.write_header().map_err(e)?), tmp)
+                    }
+                    Format::Jpeg => return Err(fail("JPEG cannot hold an animation".into())),
+                }
+            }
+        };
+        Ok(Animation { sink, frames: 0 })
+    }
+
+    /// Adds the next frame, shown for `1 / fps` seconds.
+    pub fn push(&mut self, img: &Image, fps: u32) -> Result<(), Failure> {
+        match &mut self.sink {
+            Sink::Folder(dir) => {
+                let path = format!("{dir}/frame_{:04}.png", self.frames);
                 let bytes = encode(img, Format::Png).map_err(|e| cannot(&path, e))?;
                 output::write_bytes(Some(&path), &bytes)?;
             }
-            Ok(format!(
-                "{dir}/frame_0000.png ... frame_{:04}.png",
-                frames.len().saturating_sub(1)
-            ))
-        }
-        Destination::File(path, format) => {
-            let bytes = match format {
-                Format::Gif => gif(frames, fps),
-                Format::Png => apng(frames, fps),
-                Format::Jpeg => Err("JPEG cannot hold an animation".into()),
+            Sink::Gif(enc, tmp) => {
+                let buf = image::RgbaImage::from_raw(img.width, img.height, img.rgba.clone())
+                    .ok_or_else(|| cannot(&tmp.path, "a frame's size does not match".into()))?;
+                let delay = image::Delay::from_numer_denom_ms(1000, fps.max(1));
+                enc.encode_frame(image::Frame::from_parts(buf, 0, 0, delay))
+                    .map_err(|e| cannot(&tmp.path, e.to_string()))?;
             }
-            .map_err(|e| cannot(path, e))?;
-            output::write_bytes(Some(path), &bytes)?;
-            Ok(path.clone())
+            Sink::Apng(w, tmp) => w
+                .write_image_data(&img.rgba)
+                .map_err(|e| cannot(&tmp.path, e.to_string()))?,
+        }
+        self.frames += 1;
+        Ok(())
+    }
+
+    /// Finishes the file; returns what was written, for the summary.
+    pub fn finish(self) -> Result<String, Failure> {
+        match self.sink {
+            Sink::Folder(dir) => Ok(format!(
+                "{dir}/frame_0000.png ... frame_{:04}.png",
+                self.frames.saturating_sub(1)
+            )),
+            Sink::Gif(enc, tmp) => {
+                // The encoder writes the GIF trailer when it is dropped.
+                drop(enc);
+                tmp.commit()
+            }
+            Sink::Apng(w, tmp) => {
+                w.finish().map_err(|e| cannot(&tmp.path, e.to_string()))?;
+                tmp.commit()
+            }
+        }
+    }
+}
+
+/// A temporary file beside `path`, renamed onto it by `commit` and removed if dropped first.
+struct Temp {
+    path: String,
+    tmp: std::path::PathBuf,
+    committed: bool,
+}
+
+impl Temp {
+    /// The guard and the file to write.
+    fn create(path: &str) -> Result<(Temp, File), Failure> {
+        let target = std::path::Path::new(path);
+        let dir = target
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(std::path::Path::new("."));
+        let name = target
+            .file_name()
+            .ok_or_else(|| cannot(path, "not a file path".into()))?;
+        let tmp = dir.join(format!(".{}.sdfc-tmp", name.to_string_lossy()));
+        let file = std::fs::File::create(&tmp).map_err(|e| cannot(path, e.to_string()))?;
+        let guard = Temp {
+            path: path.into(),
+            tmp,
+            committed: false,
+        };
+        Ok((guard, File::new(file)))
+    }
+
+    fn commit(mut self) -> Result<String, Failure> {
+        std::fs::rename(&self.tmp, &self.path).map_err(|e| cannot(&self.path, e.to_string()))?;
+        self.committed = true;
+        Ok(self.path.clone())
+    }
+}
+
+impl Drop for Temp {
+    fn drop(&mut self) {
+        if !self.committed {
+            let _ = std::fs::remove_file(&self.tmp);
         }
     }
 }
@@ -154,48 +269,14 @@ pub fn encode(img: &Image, format: Format) -> Result<Vec<u8>, String> {
                 image::ExtendedColorType::Rgb8,
             )
         }
-        Format::Gif => return gif(std::slice::from_ref(img), 1),
+        Format::Gif => {
+            let buf = image::RgbaImage::from_raw(w, h, img.rgba.clone())
+                .ok_or("the image's size does not match its pixels")?;
+            image::codecs::gif::GifEncoder::new(&mut bytes).encode_frame(image::Frame::new(buf))
+        }
     }
     .map_err(|e| e.to_string())?;
     Ok(bytes)
 }
 
 use image::ImageEncoder;
-
-fn gif(frames: &[Image], fps: u32) -> Result<Vec<u8>, String> {
-    let mut bytes = Vec::new();
-    {
-        let mut enc = image::codecs::gif::GifEncoder::new_with_speed(&mut bytes, 10);
-        enc.set_repeat(image::codecs::gif::Repeat::Infinite)
-            .map_err(|e| e.to_string())?;
-        for img in frames {
-            let buf = image::RgbaImage::from_raw(img.width, img.height, img.rgba.clone())
-                .ok_or("a frame's size does not match its pixels")?;
-            let delay = image::Delay::from_numer_denom_ms(1000, fps.max(1));
-            enc.encode_frame(image::Frame::from_parts(buf, 0, 0, delay))
-                .map_err(|e| e.to_string())?;
-        }
-    }
-    Ok(bytes)
-}
-
-fn apng(frames: &[Image], fps: u32) -> Result<Vec<u8>, String> {
-    let first = frames.first().ok_or("no frames")?;
-    let mut bytes = Vec::new();
-    let e = |e: png::EncodingError| e.to_string();
-    {
-        let mut enc = png::Encoder::new(&mut bytes, first.width, first.height);
-        enc.set_color(png::ColorType::Rgba);
-        enc.set_depth(png::BitDepth::Eight);
-        enc.set_animated(frames.len() as u32, 0).map_err(e)?;
-        // APNG delays are a fraction of 16-bit parts: one frame lasts 1/fps seconds.
-        enc.set_frame_delay(1, fps.clamp(1, u16::MAX as u32) as u16)
-            .map_err(e)?;
-        let mut w = enc.write_header().map_err(e)?;
-        for img in frames {
-            w.write_image_data(&img.rgba).map_err(e)?;
-        }
-        w.finish().map_err(e)?;
-    }
-    Ok(bytes)
-}

@@ -262,7 +262,8 @@ pub fn step_grey(counts: &[f32], scale: f32) -> Vec<u8> {
         .collect()
 }
 
-/// The most frames one animation may have (they are held in memory until written).
+/// The most frames one animation may have, so that a slip in `--fps` or the range does not
+/// start hours of rendering.
 pub const MAX_FRAMES: usize = 10_000;
 
 /// The frames' times of an animation, or `None` for a still image: `--time-range START:END`
@@ -337,16 +338,40 @@ pub fn report_step_scale(scale: f32, given: bool, default: &str) {
     }
 }
 
-/// The one-line report of an animation.
-pub fn animation_summary(what: &str, frames: &[Image], fps: u32) -> String {
-    let n = frames.len().max(1) as f64;
-    let (w, h) = frames.first().map_or((0, 0), |f| (f.width, f.height));
-    format!(
-        "{what}: {} frames of {w}x{h} at {fps} fps, {:.1} ms per frame on {}; steps per pixel: mean {:.1}, max {}",
-        frames.len(),
-        frames.iter().map(|f| f.seconds).sum::<f64>() * 1e3 / n,
-        frames.first().map_or("", |f| f.device.as_str()),
-        frames.iter().map(|f| f.stats.mean).sum::<f64>() / n,
-        frames.iter().map(|f| f.stats.max).max().unwrap_or(0),
-    )
+/// What an animation's frames added up to, for its one-line report.
+#[derive(Default)]
+pub struct Totals {
+    frames: usize,
+    size: (u32, u32),
+    seconds: f64,
+    mean_steps: f64,
+    max_steps: u32,
+    device: String,
+}
+
+impl Totals {
+    /// Counts one frame.
+    pub fn add(&mut self, img: &Image) {
+        self.frames += 1;
+        self.size = (img.width, img.height);
+        self.seconds += img.seconds;
+        self.mean_steps += img.stats.mean;
+        self.max_steps = self.max_steps.max(img.stats.max);
+        self.device.clone_from(&img.device);
+    }
+
+    /// The one-line report of the animation written to `what`.
+    pub fn line(&self, what: &str, fps: u32) -> String {
+        let n = self.frames.max(1) as f64;
+        format!(
+            "{what}: {} frames of {}x{} at {fps} fps, {:.1} ms per frame on {}; steps per pixel: mean {:.1}, max {}",
+            self.frames,
+            self.size.0,
+            self.size.1,
+            self.seconds * 1e3 / n,
+            self.device,
+            self.mean_steps / n,
+            self.max_steps,
+        )
+    }
 }

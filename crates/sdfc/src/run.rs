@@ -211,7 +211,9 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             };
             let counter = progress::Frames::new(times.len());
             let mut scale = step_scale;
-            let mut images = Vec::with_capacity(times.len());
+            let mut anim =
+                crate::images::Animation::create(&dest, times.len(), (width, height), fps)?;
+            let mut summary = render::Totals::default();
             for (k, &t) in times.iter().enumerate() {
                 let req = Request {
                     width,
@@ -229,9 +231,10 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
                 let (img, used) = prepared.frame(&req, scale)?;
                 scale = scale.or(used);
                 counter.done(k, t);
-                images.push(img);
+                anim.push(&img, fps)?;
+                summary.add(&img);
             }
-            let what = crate::images::write_animation(&dest, &images, fps)?;
+            let what = anim.finish()?;
             if let Some(s) = scale {
                 render::report_step_scale(s, step_scale.is_some(), "the first frame's maximum");
             }

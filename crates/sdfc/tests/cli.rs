@@ -898,6 +898,12 @@ fn animations_go_to_numbered_pngs_a_gif_or_an_apng() {
         &4u32.to_be_bytes(),
         "four frames"
     );
+    let left: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains("sdfc-tmp"))
+        .collect();
+    assert!(left.is_empty(), "temporary files left behind: {left:?}");
     // A turntable without a time range: --frames views around the target.
     let turn = format!("{dir}/turn/");
     ok(
