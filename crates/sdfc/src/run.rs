@@ -238,7 +238,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             if let Some(s) = scale {
                 render::report_step_scale(s, step_scale.is_some(), "the first frame's maximum");
             }
-            eprintln!("{}", render::animation_summary(&what, &images, fps));
+            eprintln!("{}", summary.line(&what, fps));
             Ok(())
         }
         Command::Bench { files, width, height, frames, device, accel, shader, time } => {
