@@ -866,9 +866,14 @@ fn slow_stages_say_so_in_plain_lines_and_quick_ones_stay_quiet() {
 #[test]
 fn animations_go_to_numbered_pngs_a_gif_or_an_apng() {
     let dir = scratch_dir("anim");
+    // A torus tipping over as time runs.
+    let scene = scratch(
+        "tipping.ron",
+        br#"Scene(root: Rotate(axis: (1, 0, 0), degrees: "time * 90", child: Torus(major: 2, minor: 0.5)))"#,
+    );
     let anim_on = |device: &str, out: &str| {
         let args = ["--time-range", "0:0.5", "--fps", "8"];
-        render_on(device, "scenes/appendix/twisted_torus.ron", out, &args)
+        render_on(device, &scene, out, &args)
     };
     let anim = |out: &str| anim_on("cpu", out);
     for device in devices() {
