@@ -1,0 +1,110 @@
+//! Every expression function and operator, compiled for every target: naga validates each
+//! shader as it is generated, and glslangValidator checks the GLSL dialects as drivers read
+//! them; the CPU evaluator gives the values the language defines.
+
+use glam::Vec3;
+use sdfc_codegen::{Stage, Target};
+
+/// A radius that uses every function and operator and depends on `time`, so nothing folds.
+const EVERYTHING: &str = "1.5 + 0.1 * (atan(sin(time)) + atan2(sin(time), 2) + asin(0.5 * sin(time)) + acos(0.5 * sin(time)) + log(2 + sin(time)) + exp(sin(time)) + round(sin(time)) + ceil(sin(time)) + fract(time) + time % 2 + 2 ^ sin(time) + tan(0.5 * sin(time)) + sqrt(1 + sin(time)) + floor(sin(time)) + mod(time, 3) + sign(sin(time)) + abs(sin(time)) + smoothstep(0, 1, sin(time)) + clamp(sin(time), 0, 1) + mix(0, 1, cos(time)) + min(sin(time), 1) + max(time, 0))";
+
+fn load(src: &str) -> sdfc_ir::Program {
+    let loaded = sdfc_scene::from_bytes("expr.ron", src.as_bytes())
+        .unwrap_or_else(|e| panic!("{src}: {e:?}"));
+    sdfc_ir::compile(&loaded).unwrap_or_else(|d| panic!("{src}: {d:?}"))
+}
+
+fn glslang(source: &str, vulkan: bool) -> Result<(), String> {
+    let dir = std::env::temp_dir().join(format!("sdfc-expr-glslang-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("shader.frag");
+    std::fs::write(&path, source).unwrap();
+    let mut cmd = std::process::Command::new("glslangValidator");
+    if vulkan {
+        cmd.arg("-V").arg("-o").arg(dir.join("shader.spv"));
+    }
+    let out = cmd.arg(&path).output().map_err(|e| {
+        format!("glslangValidator could not run ({e}); install Debian's glslang-tools")
+    })?;
+    if out.status.success() {
+        Ok(())
+    } else {
+        Err(String::from_utf8_lossy(&out.stdout).into_owned())
+    }
+}
+
+#[test]
+fn every_function_validates_in_every_target() {
+    let program = load(&format!("Scene(root: Sphere(radius: \"{EVERYTHING}\"))"));
+    for target in Target::ALL {
+        let code = sdfc_codegen::generate(&program, target, Stage::Fragment)
+            .unwrap_or_else(|e| panic!("{}: {e}", target.name()));
+        let checked = match target {
+            Target::Wgsl => continue,
+            Target::Shadertoy => glslang(
+                &format!(
+                    "#version 300 es\nprecision highp float;\nprecision highp int;\nuniform vec3 iResolution;\nuniform float iTime;\nuniform vec4 iMouse;\nout vec4 shadertoy_out;\n{code}\nvoid main() {{ mainImage(shadertoy_out, gl_FragCoord.xy); }}\n"
+                ),
+                false,
+            ),
+            Target::Glsl450 => glslang(&code, true),
+            _ => glslang(&code, false),
+        };
+        if let Err(e) = checked {
+            panic!("{}: glslangValidator rejects it:\n{e}", target.name());
+        }
+        // The dialect names: GLSL's two-argument `atan`, WGSL's `atan2`.
+        if target == Target::Wgsl {
+            assert!(code.contains("atan2("));
+        } else {
+            assert!(
+                code.contains("atan(") && !code.contains("atan2("),
+                "{}",
+                target.name()
+            );
+            assert!(code.contains("roundEven("), "{}", target.name());
+        }
+    }
+}
+
+/// The radius `expr` gives at `time`, read back from the CPU evaluator as the distance from
+/// a point 10 units away.
+fn radius(expr: &str, time: f32) -> f32 {
+    let program = load(&format!("Scene(root: Sphere(radius: \"{expr}\"))"));
+    let frame = sdfc_ir::eval::Frame::new(&program, time);
+    10.0 - frame.distance(Vec3::new(10.0, 0.0, 0.0))
+}
+
+#[test]
+fn operators_follow_the_documented_precedence_and_semantics() {
+    // (expression, time, expected radius)
+    let cases = [
+        ("10 - 2 ^ 2", 0.0, 6.0),      // -2^2 binds as -(2^2)
+        ("1 + 2 ^ 3 ^ 0", 0.0, 3.0),   // right-associative: 2^(3^0)
+        ("2 ^ -1 + 1", 0.0, 1.5),      // a signed exponent
+        ("3 * 2 ^ 2", 0.0, 12.0),      // tighter than *
+        ("7 % 3", 0.0, 1.0),           // `%` is mod
+        ("1 + (0 - 7) % 3", 0.0, 3.0), // floored, like GLSL's mod: -7 % 3 = 2
+        ("1 + round(2.5)", 0.0, 3.0),  // halves to even
+        ("1 + round(3.5)", 0.0, 5.0),
+        ("ceil(0.2)", 0.0, 1.0),
+        ("1 + fract(time)", 2.25, 1.25),
+        ("4 * atan(1)", 0.0, std::f32::consts::PI),
+        (
+            "2 + atan2(1, 0 - 1)",
+            0.0,
+            2.0 + 0.75 * std::f32::consts::PI,
+        ),
+        ("1 + asin(1)", 0.0, 1.0 + std::f32::consts::FRAC_PI_2),
+        ("1 + acos(0 - 1)", 0.0, 1.0 + std::f32::consts::PI),
+        ("log(exp(2))", 0.0, 2.0),
+        ("1 + time % 2", 3.5, 2.5),
+    ];
+    for (expr, time, want) in cases {
+        let got = radius(expr, time);
+        assert!(
+            (got - want).abs() < 1e-4,
+            "{expr} at {time}: {got}, expected {want}"
+        );
+    }
+}
