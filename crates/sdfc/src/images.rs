@@ -4,13 +4,14 @@
 
 use std::io::IsTerminal;
 
-/// The temporary file an animation is encoded into.
-type File = std::io::BufWriter<std::fs::File>;
-
+use image::ImageEncoder;
 use sdfc_render::Image;
 
 use crate::diagnostics::Failure;
 use crate::output;
+
+/// The temporary file an animation is encoded into.
+type File = std::io::BufWriter<std::fs::File>;
 
 /// An image file format.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -124,7 +125,12 @@ impl Animation {
             Destination::Folder(dir) => {
                 std::fs::create_dir_all(dir)
                     .map_err(|e| Failure::Plain(format!("cannot create `{dir}`: {e}")))?;
-                Sink::Folder(dir.trim_end_matches('/').to_string())
+                // `frames/` and `frames` name the same folder; `/` stays itself.
+                let dir = match dir.trim_end_matches('/') {
+                    "" => "/",
+                    d => d,
+                };
+                Sink::Folder(dir.to_string())
             }
             Destination::File(path, format) => {
                 let (tmp, file) = Temp::create(path)?;
@@ -278,5 +284,3 @@ pub fn encode(img: &Image, format: Format) -> Result<Vec<u8>, String> {
     .map_err(|e| e.to_string())?;
     Ok(bytes)
 }
-
-use image::ImageEncoder;
