@@ -180,7 +180,7 @@ impl Prepared<'_> {
     pub fn why_slow(&self) -> Option<&'static str> {
         match self {
             Prepared::Gpu(_, _, true) => Some(
-                "a software adapter runs the shader on the CPU: a warm-up draw, the picture and the step counts; for thousands of shapes `--device cpu --accel clip,tetra,shadow,bounds` is faster",
+                "a software adapter compiles the shader when it first draws it, once for the picture and once for the step counts, which takes minutes for thousands of shapes; `--device cpu --accel clip,tetra,shadow,bounds` is then faster",
             ),
             Prepared::Gpu(..) => None,
             Prepared::Cpu(program) if !program.accel.bounds => Some(
