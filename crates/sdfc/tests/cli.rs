@@ -831,36 +831,44 @@ fn the_step_view_is_scaled_to_the_frames_maximum_or_a_given_scale() {
 fn slow_stages_say_so_in_plain_lines_and_quick_ones_stay_quiet() {
     let dir = scratch_dir("progress");
     let path = format!("{dir}/p.png");
-    let args = [
-        "render",
-        "scenes/task1.ron",
-        "-o",
-        &path,
-        "--width",
-        "16",
-        "--height",
-        "12",
-        "--device",
-        "cpu",
-    ];
-    let quick = ok(&sdfc_in(REPO, &args, &[]), "quick");
-    assert!(!quick.contains("..."), "{quick}");
-    // SDFC_PROGRESS_AFTER_MS=0 treats every stage as slow.
-    let slow = ok(
-        &sdfc_in(REPO, &args, &[("SDFC_PROGRESS_AFTER_MS", "0")]),
-        "slow",
-    );
-    for needle in [
-        "sdfc: compiling the scene...\n",
-        "sdfc: rendering... (every step evaluates every shape",
-        "sdfc: rendering: done in ",
-    ] {
-        assert!(slow.contains(needle), "no {needle:?} in\n{slow}");
+    for device in devices() {
+        let args = [
+            "render",
+            "scenes/task1.ron",
+            "-o",
+            &path,
+            "--width",
+            "16",
+            "--height",
+            "12",
+            "--device",
+            device,
+        ];
+        let quick = ok(&sdfc_in(REPO, &args, &[]), "quick");
+        assert!(!quick.contains("..."), "{device}: {quick}");
+        // SDFC_PROGRESS_AFTER_MS=0 treats every stage as slow.
+        let slow = ok(
+            &sdfc_in(REPO, &args, &[("SDFC_PROGRESS_AFTER_MS", "0")]),
+            "slow",
+        );
+        let mut needles = vec![
+            "sdfc: compiling the scene...\n",
+            "sdfc: compiling the scene: done in ",
+            "sdfc: rendering: done in ",
+        ];
+        needles.push(if device == "cpu" {
+            "sdfc: rendering... (every step evaluates every shape"
+        } else {
+            "sdfc: building the GPU pipelines"
+        });
+        for needle in needles {
+            assert!(slow.contains(needle), "{device}: no {needle:?} in\n{slow}");
+        }
+        assert!(
+            !slow.contains('\r') && !slow.contains('\x1b'),
+            "terminal codes in\n{slow:?}"
+        );
     }
-    assert!(
-        !slow.contains('\r') && !slow.contains('\x1b'),
-        "terminal codes in\n{slow:?}"
-    );
 }
 
 #[test]
