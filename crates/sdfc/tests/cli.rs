@@ -917,6 +917,19 @@ fn animations_go_to_numbered_pngs_a_gif_or_an_apng() {
         .filter(|n| n.contains("sdfc-tmp"))
         .collect();
     assert!(left.is_empty(), "temporary files left behind: {left:?}");
+    // A step-view animation keeps the first frame's scale, so it does not flicker.
+    let steps = ok(
+        &render(
+            &scene,
+            &format!("{dir}/steps/"),
+            &["--time-range", "0:0.25", "--fps", "8", "--view", "steps"],
+        ),
+        "step-view animation",
+    );
+    assert!(
+        steps.contains("steps (the first frame's maximum"),
+        "{steps}"
+    );
     // A turntable without a time range: --frames views around the target.
     let turn = format!("{dir}/turn/");
     ok(
