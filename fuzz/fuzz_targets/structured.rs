@@ -1,6 +1,13 @@
-//! Random valid scenes, generated from a grammar of every node kind, through the pipeline: they
-//! must compile, validate with naga for every target, and evaluate to finite distances that are
-//! valid bounds (|f(a) - f(b)| <= |a - b|).
+//! Random scenes through the pipeline, in two modes chosen by the first byte.
+//!
+//! - Valid scenes from a grammar of every node kind: they must compile, validate with naga for
+//!   every target, and evaluate to finite distances that are valid bounds
+//!   (|f(a) - f(b)| <= |a - b|).
+//! - Material ↔ definition graphs: definitions painted with materials whose `DistanceBands`
+//!   measure other definitions, through `Ref`s and nested materials, cycles included, with
+//!   sizes drawn from the edges of f32 (1e20, 3e38, 1e-40, ...). These may be rejected, but
+//!   only with diagnostics located in the file; whatever is accepted must generate valid code
+//!   for every target and evaluate without NaN. Nothing may panic.
 #![no_main]
 
 use arbitrary::{Arbitrary, Unstructured};
@@ -111,8 +118,134 @@ fn node(u: &mut Unstructured, depth: u32) -> arbitrary::Result<String> {
     })
 }
 
+/// A size from the edges of f32 as often as from the middle: overflow when squared, near
+/// `f32::MAX`, denormal, or too small to matter.
+fn edgy(u: &mut Unstructured) -> arbitrary::Result<String> {
+    const EDGES: [&str; 10] = [
+        "1e20", "3e38", "3.4e38", "1.8e19", "1e-40", "1e-30", "1e-7", "1e38", "65504", "1e10",
+    ];
+    Ok(if u.ratio(1, 2)? {
+        (*u.choose(&EDGES)?).to_string()
+    } else {
+        pos(u)?.to_string()
+    })
+}
+
+/// A shape for the graph mode: a leaf, a `Ref` to one of `defs` definitions, or a material
+/// (one of `mats`) painted over a smaller shape.
+fn graph_node(
+    u: &mut Unstructured,
+    defs: usize,
+    mats: usize,
+    depth: u32,
+) -> arbitrary::Result<String> {
+    let pick = if depth == 0 {
+        u.int_in_range(0..=2)?
+    } else {
+        u.int_in_range(0..=5)?
+    };
+    let d = depth.saturating_sub(1);
+    Ok(match pick {
+        0 => format!("Sphere(radius: {})", edgy(u)?),
+        1 => format!("Box(half_size: ({}, {}, {}))", edgy(u)?, pos(u)?, edgy(u)?),
+        2 => format!("Ref(\"d{}\")", u.int_in_range(0..=defs - 1)?),
+        3 => format!(
+            "Material(name: \"m{}\", child: {})",
+            u.int_in_range(0..=mats - 1)?,
+            graph_node(u, defs, mats, d)?
+        ),
+        4 => format!(
+            "Union([{}, {}])",
+            graph_node(u, defs, mats, d)?,
+            graph_node(u, defs, mats, d)?
+        ),
+        _ => format!(
+            "Translate(by: ({}, 0, {}), child: {})",
+            edgy(u)?,
+            num(u)?,
+            graph_node(u, defs, mats, d)?
+        ),
+    })
+}
+
+/// A whole scene of up to three definitions and three materials, any of which may measure any
+/// definition, so cycles through textures, `Ref`s and nested materials all occur.
+fn graph_scene(u: &mut Unstructured) -> arbitrary::Result<String> {
+    let defs = u.int_in_range(1..=3)?;
+    let mats = u.int_in_range(1..=3)?;
+    let mut def_text = vec![];
+    for i in 0..defs {
+        def_text.push(format!("\"d{i}\": {}", graph_node(u, defs, mats, 3)?));
+    }
+    let mut mat_text = vec![];
+    for i in 0..mats {
+        let texture = match u.int_in_range(0..=3)? {
+            0 => String::new(),
+            1 => "texture: Checker(size: 0.5)".into(),
+            _ => format!(
+                "texture: DistanceBands(to: \"d{}\", period: {})",
+                u.int_in_range(0..=defs - 1)?,
+                edgy(u)?
+            ),
+        };
+        mat_text.push(format!("\"m{i}\": ({texture})"));
+    }
+    Ok(format!(
+        "Scene(\n    defs: {{{}}},\n    root: {},\n    materials: {{{}}},\n)\n",
+        def_text.join(", "),
+        graph_node(u, defs, mats, 3)?,
+        mat_text.join(", ")
+    ))
+}
+
+/// The graph mode: rejected with located diagnostics, or compiled to valid code for every
+/// target and evaluated without NaN.
+fn graph(u: &mut Unstructured) {
+    let Ok(src) = graph_scene(u) else { return };
+    let located = |d: &sdfc_scene::Diagnostic| d.span.end > d.span.start && d.span.end <= src.len();
+    let loaded = match sdfc_scene::from_bytes("graph.ron", src.as_bytes()) {
+        Ok(l) => l,
+        Err(sdfc_scene::LoadError::Scene { diagnostics, .. }) => {
+            for d in &diagnostics {
+                assert!(located(d), "{src}: unlocated diagnostic {d:?}");
+            }
+            return;
+        }
+        Err(e) => panic!("{src}: {e}"),
+    };
+    let program = match sdfc_ir::compile(&loaded) {
+        Ok(p) => p,
+        Err(d) => {
+            assert!(located(&d), "{src}: unlocated lowering diagnostic {d:?}");
+            return;
+        }
+    };
+    for target in sdfc_codegen::Target::ALL {
+        if let Err(e) = sdfc_codegen::generate(&program, target, sdfc_codegen::Stage::Fragment) {
+            panic!(
+                "{src}: {} accepted by lowering but not generated: {e}",
+                target.name()
+            );
+        }
+    }
+    let frame = sdfc_ir::eval::Frame::new(&program, 0.0);
+    for p in [
+        glam::Vec3::ZERO,
+        glam::Vec3::new(0.5, 2.0, -1.0),
+        glam::Vec3::splat(30.0),
+    ] {
+        let s = frame.sample(p);
+        assert!(!frame.distance(p).is_nan(), "{src}: NaN distance at {p:?}");
+        assert!(!s.surface.albedo.is_nan(), "{src}: NaN albedo at {p:?}");
+    }
+}
+
 fuzz_target!(|data: &[u8]| {
     let mut u = Unstructured::new(data);
+    if u.ratio(1, 2).unwrap_or(false) {
+        graph(&mut u);
+        return;
+    }
     let Ok(root) = node(&mut u, 4) else { return };
     let Ok(time) = u.int_in_range(0..=20).map(|t| t as f32 * 0.3) else {
         return;
