@@ -637,7 +637,9 @@ impl Gen<'_> {
                 }
                 return b.bind('d', Ty::F32, acc, comment);
             }
-            Node::Repeat { near, .. } | Node::RepeatLimited { near, .. } if near.contains(&true) => {
+            Node::Repeat { near, .. } | Node::RepeatLimited { near, .. }
+                if near.contains(&true) =>
+            {
                 let (cells, f) = self.cells(b, n, p, own_def);
                 let mut acc: Option<Ex> = None;
                 for q in cells {

@@ -160,7 +160,10 @@ impl<'a> Bounds<'a> {
             }
             // (|p / radii| - 1) * min(radii) <= r: the ellipsoid grown by r / min(radii).
             Node::Ellipsoid { radii } => {
-                let lo = radii.map(|e| pool.range(e).lo).into_iter().fold(INF, f32::min);
+                let lo = radii
+                    .map(|e| pool.range(e).lo)
+                    .into_iter()
+                    .fold(INF, f32::min);
                 let grow = 1.0 + r / lo.max(1e-30);
                 Aabb::centred(self.hi3(radii).map(|v| v * grow))
             }

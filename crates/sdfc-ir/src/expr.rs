@@ -218,7 +218,7 @@ impl ExprPool {
         match self.node(e) {
             ENode::Const(b) => Interval::point(f32::from_bits(*b)),
             ENode::Time => Interval::everything(),
-            ENode::Neg(a) => self.range(*a).neg(),
+            ENode::Neg(a) => -self.range(*a),
             // Hash-consing makes `x * x` one node twice: a square, never negative.
             ENode::Bin(BinOp::Mul, a, b) if a == b => self.range(*a).square(),
             ENode::Bin(op, a, b) => op.range(self.range(*a), self.range(*b)),

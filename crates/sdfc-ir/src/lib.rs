@@ -9,8 +9,8 @@ pub mod lipschitz;
 mod lower;
 pub mod node;
 pub mod passes;
-pub mod symmetry;
 mod program;
+pub mod symmetry;
 pub mod visit;
 
 pub use lower::{DEFAULT_LIGHT, Options, focus_bound, lower};

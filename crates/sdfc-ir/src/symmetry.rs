@@ -61,7 +61,9 @@ impl<'a> Symmetry<'a> {
                 let Some(j) = (0..3).find(|&j| column[j].abs() == 1.0) else {
                     return false;
                 };
-                (0..3).all(|r| r == j || column[r] == 0.0) && self.zero(t[j]) && self.about(child, j)
+                (0..3).all(|r| r == j || column[r] == 0.0)
+                    && self.zero(t[j])
+                    && self.about(child, j)
             }
             Node::Scale { child, .. }
             | Node::Stretch { child, .. }

@@ -15,8 +15,17 @@ fn program(root: &str, bounds: bool) -> Program {
         bounds,
         ..Accel::default()
     };
-    lower(&scene, "t.ron", &src, "t", Options { optimize: true, accel })
-        .unwrap_or_else(|e| panic!("{root}: {e:?}"))
+    lower(
+        &scene,
+        "t.ron",
+        &src,
+        "t",
+        Options {
+            optimize: true,
+            accel,
+        },
+    )
+    .unwrap_or_else(|e| panic!("{root}: {e:?}"))
 }
 
 /// Compares the hierarchy's field with the flat one on a grid over -6..6.
@@ -25,8 +34,7 @@ fn check(root: &str) {
     let (f, g) = (Frame::new(&boxed, 0.3), Frame::new(&flat, 0.3));
     const N: usize = 17;
     for i in 0..N * N * N {
-        let p = Vec3::new((i % N) as f32, (i / N % N) as f32, (i / N / N) as f32)
-            / (N - 1) as f32
+        let p = Vec3::new((i % N) as f32, (i / N % N) as f32, (i / N / N) as f32) / (N - 1) as f32
             * 12.0
             - 6.0;
         let (a, v) = (f.distance(p), g.distance(p));

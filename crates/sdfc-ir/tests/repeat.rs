@@ -111,17 +111,26 @@ fn symmetric_children_take_the_one_cell_path() {
             other => panic!("{root}: {other:?}"),
         }
     };
-    assert_eq!(near("Repeat(period: (8, 0, 8), child: Torus(major: 3, minor: 0.5))"), [false; 3]);
     assert_eq!(
-        near("Repeat(period: (4, 4, 0), child: Translate(by: (0, 1, 0), child: Sphere(radius: 0.5)))"),
+        near("Repeat(period: (8, 0, 8), child: Torus(major: 3, minor: 0.5))"),
+        [false; 3]
+    );
+    assert_eq!(
+        near(
+            "Repeat(period: (4, 4, 0), child: Translate(by: (0, 1, 0), child: Sphere(radius: 0.5)))"
+        ),
         [false, true, false]
     );
     assert_eq!(
-        near("Repeat(period: 4, child: Rotate(axis: (0, 1, 0), degrees: 30, child: Box(half_size: 1)))"),
+        near(
+            "Repeat(period: 4, child: Rotate(axis: (0, 1, 0), degrees: 30, child: Box(half_size: 1)))"
+        ),
         [true, false, true]
     );
     assert_eq!(
-        near("RepeatLimited(period: 3, count: (3, 1, 2), child: Mirror(axes: [X, Z], child: Translate(by: (0.5, 0, 0.5), child: Sphere(radius: 0.3))))"),
+        near(
+            "RepeatLimited(period: 3, count: (3, 1, 2), child: Mirror(axes: [X, Z], child: Translate(by: (0.5, 0, 0.5), child: Sphere(radius: 0.3))))"
+        ),
         [false; 3]
     );
 }

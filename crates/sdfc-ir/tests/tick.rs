@@ -6,7 +6,10 @@ use sdfc_ir::eval::Frame;
 use std::f32::consts::PI;
 
 fn scene(file: &str) -> sdfc_ir::Program {
-    let path = format!("{}/../../scenes/appendix/{file}", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/../../scenes/appendix/{file}",
+        env!("CARGO_MANIFEST_DIR")
+    );
     let loaded = sdfc_scene::load(&path).unwrap_or_else(|e| panic!("{path}: {e:?}"));
     sdfc_ir::compile(&loaded).unwrap_or_else(|e| panic!("{path}: {e:?}"))
 }
@@ -58,8 +61,8 @@ fn agree(file: &str, times: &[f32], lo: Vec3, hi: Vec3, tick: impl Fn(Vec3, f32)
         let frame = Frame::new(&p, t);
         let (mut checked, mut wrong) = (0, vec![]);
         for i in 0..N * N * N {
-            let f = Vec3::new((i % N) as f32, (i / N % N) as f32, (i / N / N) as f32)
-                / (N - 1) as f32;
+            let f =
+                Vec3::new((i % N) as f32, (i / N % N) as f32, (i / N / N) as f32) / (N - 1) as f32;
             let x = lo + (hi - lo) * f;
             let want = tick(x, t);
             if want.abs() < 0.01 {

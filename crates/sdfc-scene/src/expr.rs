@@ -211,6 +211,15 @@ pub struct Interval {
     pub hi: f32,
 }
 
+impl std::ops::Neg for Interval {
+    type Output = Interval;
+
+    /// `-x`.
+    fn neg(self) -> Interval {
+        Interval::new(-self.hi, -self.lo)
+    }
+}
+
 impl Interval {
     /// `[lo, hi]`; NaN ends widen to everything.
     pub fn new(lo: f32, hi: f32) -> Self {
@@ -248,11 +257,6 @@ impl Interval {
     /// Whether this is a single value.
     pub fn is_point(self) -> bool {
         self.lo == self.hi
-    }
-
-    /// `-x`.
-    pub fn neg(self) -> Self {
-        Interval::new(-self.hi, -self.lo)
     }
 
     /// `x * x` of one value: never negative, unlike the product of two independent ranges.
@@ -357,7 +361,7 @@ impl Func {
                 if x.lo >= 0.0 {
                     x
                 } else if x.hi <= 0.0 {
-                    x.neg()
+                    -x
                 } else {
                     Interval::new(0.0, (-x.lo).max(x.hi))
                 }
@@ -512,7 +516,7 @@ impl Expr {
         match &self.kind {
             ExprKind::Num(n) => Interval::point(*n as f32),
             ExprKind::Time => Interval::everything(),
-            ExprKind::Neg(e) => e.range().neg(),
+            ExprKind::Neg(e) => -e.range(),
             ExprKind::Bin(BinOp::Mul, a, b) if a.same(b) => a.range().square(),
             ExprKind::Bin(op, a, b) => op.range(a.range(), b.range()),
             ExprKind::Call(f, args) => {
