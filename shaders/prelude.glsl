@@ -101,6 +101,29 @@ float repeat_limited_axis(float x, float s, float n) {
     return x - s * (id - c);
 }
 
+// @item repeat_near
+/// A cell-local coordinate q (cell size s) seen from the neighbouring cell on its side,
+/// whose copy may be nearer when the repeated shape is not mirror-symmetric.
+float repeat_near(float q, float s) {
+    return q - s * sign(q);
+}
+
+// @item repeat_limited_near
+/// Coordinate x seen from the neighbouring one of n cells of size s on its side (clamped to
+/// the row, so the ends add no copies).
+float repeat_limited_near(float x, float s, float n) {
+    float c = (n - 1.0) * 0.5;
+    float id = clamp(roundEven(x / s + c), 0.0, n - 1.0);
+    float other = clamp(id + sign(x - s * (id - c)), 0.0, n - 1.0);
+    return x - s * (other - c);
+}
+
+// @item nearer_point
+/// Of two points with their distances, the nearer one (a on ties).
+vec3 nearer_point(vec3 a, float da, vec3 b, float db) {
+    return da <= db ? a : b;
+}
+
 // @item rotate_2d
 /// Rotates (x, y) by angle radians.
 vec2 rotate_2d(vec2 q, float angle) {
@@ -109,12 +132,40 @@ vec2 rotate_2d(vec2 q, float angle) {
     return vec2(c * q.x - s * q.y, s * q.x + c * q.y);
 }
 
-// @item guard_box
-/// Keeps a Lipschitz-corrected warp a valid bound far away: max(b, min(d, 2 pad - b)),
-/// b the distance to the warped shape's bounding box lo..hi.
-float guard_box(vec3 p, vec3 lo, vec3 hi, float pad, float d) {
-    float b = sd_box(p - (lo + hi) * 0.5, (hi - lo) * 0.5);
-    return max(b, min(d, 2.0 * pad - b));
+// @item shear_norm
+/// The largest singular value of [[d, a], [0, 1]] (x) and its derivative along s (y), for
+/// d = d0 + d1 s and a = (alpha + beta s)(rho + s): how much a warp can stretch space
+/// within s of a point.
+vec2 shear_norm(float s, float d0, float d1, float alpha, float beta, float rho) {
+    float d = d0 + d1 * s;
+    float x = alpha + beta * s;
+    float a = x * (rho + s);
+    float da = beta * (rho + s) + x;
+    float big = d * d + a * a + 1.0;
+    float q = sqrt(max(big * big - 4.0 * d * d, 1e-12));
+    float g = sqrt((big + q) * 0.5);
+    float dg2 = d * d1 * (1.0 + (big - 2.0) / q) + a * da * (1.0 + big / q);
+    return vec2(g, dg2 / (2.0 * g));
+}
+
+// @item warp_bound
+/// A warped distance d made a valid, 1-Lipschitz bound: the step s (with d's sign) that
+/// solves s * lc * G(s) = |d|, G the warp's stretch within s (shear_norm). Newton's method
+/// from above stays above the root; |d| / G(upper) is below it, so rays never overshoot.
+float warp_bound(float d, float lc, float d0, float d1, float alpha, float beta, float rho) {
+    float dd = abs(d);
+    float s = dd / (lc * shear_norm(0.0, d0, d1, alpha, beta, rho).x);
+    vec2 g = lc * shear_norm(s, d0, d1, alpha, beta, rho);
+    for (int i = 0; i < 4; i++) {
+        float next = s - (s * g.x - dd) / (g.x + s * g.y);
+        vec2 gn = lc * shear_norm(next, d0, d1, alpha, beta, rho);
+        if (next * gn.x < dd) {
+            break;
+        }
+        s = next;
+        g = gn;
+    }
+    return sign(d) * dd / g.x;
 }
 
 // @item sample_union

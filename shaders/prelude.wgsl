@@ -101,6 +101,29 @@ fn repeat_limited_axis(x: f32, s: f32, n: f32) -> f32 {
     return x - s * (id - c);
 }
 
+// @item repeat_near
+/// A cell-local coordinate q (cell size s) seen from the neighbouring cell on its side,
+/// whose copy may be nearer when the repeated shape is not mirror-symmetric.
+fn repeat_near(q: f32, s: f32) -> f32 {
+    return q - s * sign(q);
+}
+
+// @item repeat_limited_near
+/// Coordinate x seen from the neighbouring one of n cells of size s on its side (clamped to
+/// the row, so the ends add no copies).
+fn repeat_limited_near(x: f32, s: f32, n: f32) -> f32 {
+    let c = (n - 1.0) * 0.5;
+    let id = clamp(round(x / s + c), 0.0, n - 1.0);
+    let other = clamp(id + sign(x - s * (id - c)), 0.0, n - 1.0);
+    return x - s * (other - c);
+}
+
+// @item nearer_point
+/// Of two points with their distances, the nearer one (a on ties).
+fn nearer_point(a: vec3<f32>, da: f32, b: vec3<f32>, db: f32) -> vec3<f32> {
+    return select(b, a, da <= db);
+}
+
 // @item rotate_2d
 /// Rotates (x, y) by angle radians.
 fn rotate_2d(q: vec2<f32>, angle: f32) -> vec2<f32> {
@@ -109,12 +132,40 @@ fn rotate_2d(q: vec2<f32>, angle: f32) -> vec2<f32> {
     return vec2<f32>(c * q.x - s * q.y, s * q.x + c * q.y);
 }
 
-// @item guard_box
-/// Keeps a Lipschitz-corrected warp a valid bound far away: max(b, min(d, 2 pad - b)),
-/// b the distance to the warped shape's bounding box lo..hi.
-fn guard_box(p: vec3<f32>, lo: vec3<f32>, hi: vec3<f32>, pad: f32, d: f32) -> f32 {
-    let b = sd_box(p - (lo + hi) * 0.5, (hi - lo) * 0.5);
-    return max(b, min(d, 2.0 * pad - b));
+// @item shear_norm
+/// The largest singular value of [[d, a], [0, 1]] (x) and its derivative along s (y), for
+/// d = d0 + d1 s and a = (alpha + beta s)(rho + s): how much a warp can stretch space
+/// within s of a point.
+fn shear_norm(s: f32, d0: f32, d1: f32, alpha: f32, beta: f32, rho: f32) -> vec2<f32> {
+    let d = d0 + d1 * s;
+    let x = alpha + beta * s;
+    let a = x * (rho + s);
+    let da = beta * (rho + s) + x;
+    let big = d * d + a * a + 1.0;
+    let q = sqrt(max(big * big - 4.0 * d * d, 1e-12));
+    let g = sqrt((big + q) * 0.5);
+    let dg2 = d * d1 * (1.0 + (big - 2.0) / q) + a * da * (1.0 + big / q);
+    return vec2<f32>(g, dg2 / (2.0 * g));
+}
+
+// @item warp_bound
+/// A warped distance d made a valid, 1-Lipschitz bound: the step s (with d's sign) that
+/// solves s * lc * G(s) = |d|, G the warp's stretch within s (shear_norm). Newton's method
+/// from above stays above the root; |d| / G(upper) is below it, so rays never overshoot.
+fn warp_bound(d: f32, lc: f32, d0: f32, d1: f32, alpha: f32, beta: f32, rho: f32) -> f32 {
+    let dd = abs(d);
+    var s = dd / (lc * shear_norm(0.0, d0, d1, alpha, beta, rho).x);
+    var g = lc * shear_norm(s, d0, d1, alpha, beta, rho);
+    for (var i = 0; i < 4; i++) {
+        let next = s - (s * g.x - dd) / (g.x + s * g.y);
+        let gn = lc * shear_norm(next, d0, d1, alpha, beta, rho);
+        if (next * gn.x < dd) {
+            break;
+        }
+        s = next;
+        g = gn;
+    }
+    return sign(d) * dd / g.x;
 }
 
 // @item sample_union
