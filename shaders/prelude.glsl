@@ -443,7 +443,8 @@ float shadow_hard(vec3 ro, vec3 rd, float maxt) {
 
 // @item shadow_hard @exit
 /// 1 if nothing lies between ro and maxt along rd, else 0.
-/// Stops where the ray leaves the scene's bound, and once it is fully dark; planes block it.
+/// Stops where the ray leaves the scene's bound, beyond which nothing blocks the light;
+/// planes block it.
 float shadow_hard(vec3 ro, vec3 rd, float maxt) {
     float t = SHADOW_START;
     if (scene_planes(ro, rd) < maxt) {
@@ -484,16 +485,17 @@ float shadow_soft(vec3 ro, vec3 rd, float maxt, float k) {
 
 // @item shadow_soft @exit
 /// The lecture's soft shadow: the smallest k * h / t seen along the shadow ray.
-/// Stops where the ray leaves the scene's bound, and once it is fully dark; planes block it.
+/// Planes block it and it stops once fully dark. Unlike the hard shadow it does not stop
+/// where it leaves the scene's bound: passing beside the bound, k * h / t still falls, and
+/// that is the penumbra.
 float shadow_soft(vec3 ro, vec3 rd, float maxt, float k) {
     float res = 1.0;
     float t = SHADOW_START;
     if (scene_planes(ro, rd) < maxt) {
         return 0.0;
     }
-    float end = min(maxt, scene_span(ro, rd).y);
     for (int i = 0; i < SHADOW_STEPS; i = i + 1) {
-        if (t >= end) {
+        if (t >= maxt) {
             break;
         }
         float h = sdf_scene(ro + rd * t);
@@ -514,7 +516,7 @@ float shadow_soft(vec3 ro, vec3 rd, float maxt, float k) {
 float shadow_soft_improved(vec3 ro, vec3 rd, float maxt, float k) {
     float res = 1.0;
     float t = SHADOW_START;
-    float ph = 1e10;
+    float ph = 1e20;
     for (int i = 0; i < SHADOW_STEPS; i = i + 1) {
         if (t >= maxt) {
             break;
@@ -523,9 +525,14 @@ float shadow_soft_improved(vec3 ro, vec3 rd, float maxt, float k) {
         if (h < HIT_EPSILON) {
             return 0.0;
         }
-        float y = h * h / (2.0 * ph);
+        // The closest approach between this sample and the previous one, ph back, is put
+        // y back from here at distance d. Where the field grows fast (y > ph, as on a ray
+        // moving straight away from a surface or an edge) that point fell behind the
+        // previous sample at almost distance 0, which the samples contradict: a dark spot
+        // on a lit surface. Clamped to the previous sample, d >= ph there and t - y > 0.
+        float y = min(h * h / (2.0 * ph), ph);
         float d = sqrt(max(h * h - y * y, 0.0));
-        res = min(res, k * d / max(0.0, t - y));
+        res = min(res, k * d / (t - y));
         ph = h;
         t = t + h;
     }
@@ -534,26 +541,32 @@ float shadow_soft_improved(vec3 ro, vec3 rd, float maxt, float k) {
 
 // @item shadow_soft_improved @exit
 /// The 2018 soft shadow, which estimates the closest approach between samples.
-/// Stops where the ray leaves the scene's bound, and once it is fully dark; planes block it.
+/// Planes block it and it stops once fully dark. Unlike the hard shadow it does not stop
+/// where it leaves the scene's bound: passing beside the bound, k * h / t still falls, and
+/// that is the penumbra.
 float shadow_soft_improved(vec3 ro, vec3 rd, float maxt, float k) {
     float res = 1.0;
     float t = SHADOW_START;
     if (scene_planes(ro, rd) < maxt) {
         return 0.0;
     }
-    float end = min(maxt, scene_span(ro, rd).y);
-    float ph = 1e10;
+    float ph = 1e20;
     for (int i = 0; i < SHADOW_STEPS; i = i + 1) {
-        if (t >= end) {
+        if (t >= maxt) {
             break;
         }
         float h = sdf_scene(ro + rd * t);
         if (h < HIT_EPSILON) {
             return 0.0;
         }
-        float y = h * h / (2.0 * ph);
+        // The closest approach between this sample and the previous one, ph back, is put
+        // y back from here at distance d. Where the field grows fast (y > ph, as on a ray
+        // moving straight away from a surface or an edge) that point fell behind the
+        // previous sample at almost distance 0, which the samples contradict: a dark spot
+        // on a lit surface. Clamped to the previous sample, d >= ph there and t - y > 0.
+        float y = min(h * h / (2.0 * ph), ph);
         float d = sqrt(max(h * h - y * y, 0.0));
-        res = min(res, k * d / max(0.0, t - y));
+        res = min(res, k * d / (t - y));
         if (res < SHADOW_DARK) {
             return 0.0;
         }

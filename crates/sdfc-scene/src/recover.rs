@@ -7,7 +7,7 @@
 //! the placeholder and are dropped by the caller.
 
 use crate::de;
-use crate::error::Diagnostic;
+use crate::error::{Diagnostic, ErrorKind};
 use crate::schema::Scene;
 use crate::span::{Span, Spanned};
 use crate::syntax::{Body, Value, ValueKind};
@@ -15,8 +15,12 @@ use crate::syntax::{Body, Value, ValueKind};
 /// Most schema errors reported for one file.
 const MAX_ERRORS: usize = 100;
 
-/// Most times the scene is read again while recovering, so a huge broken file stays fast.
+/// Most times the scene is read again while recovering.
 const MAX_ATTEMPTS: usize = 2000;
+
+/// Most source bytes read again in all while recovering, so a large broken file stays fast:
+/// a 1 MiB file gets 64 attempts.
+const MAX_REREAD_BYTES: usize = 64 << 20;
 
 /// Files larger than this report only their first schema error.
 const MAX_RECOVERY_BYTES: usize = 1 << 20;
@@ -53,6 +57,7 @@ pub fn scene(value: Value, source_len: usize) -> Recovered {
         errors: vec![],
         patched: vec![],
     };
+    let budget = (MAX_REREAD_BYTES / source_len.max(1)).clamp(16, MAX_ATTEMPTS);
     let mut attempts = 0;
     loop {
         let d = match de::from_value::<Scene>(&value) {
@@ -63,10 +68,22 @@ pub fn scene(value: Value, source_len: usize) -> Recovered {
             Err(d) => d,
         };
         out.errors.push(d.clone());
-        if source_len > MAX_RECOVERY_BYTES || out.errors.len() >= MAX_ERRORS {
+        if source_len > MAX_RECOVERY_BYTES {
             return out;
         }
-        match patch(&value, &d, &mut attempts) {
+        if out.errors.len() >= MAX_ERRORS {
+            out.errors.push(
+                Diagnostic::new(
+                    ErrorKind::Limit,
+                    d.span,
+                    format!("too many errors: stopped after {MAX_ERRORS}"),
+                )
+                .with_label("the last one reported")
+                .with_help("fix these and check again"),
+            );
+            return out;
+        }
+        match patch(&value, &d, &mut attempts, budget) {
             Some((patched, span)) => {
                 value = patched;
                 out.patched.push(span);
@@ -230,7 +247,12 @@ fn inside(inner: Span, outer: Span) -> bool {
 }
 
 /// A patched tree and the range patched, after which the first error is no longer `d`.
-fn patch(root: &Value, d: &Diagnostic, attempts: &mut usize) -> Option<(Value, Span)> {
+fn patch(
+    root: &Value,
+    d: &Diagnostic,
+    attempts: &mut usize,
+    budget: usize,
+) -> Option<(Value, Span)> {
     let path = path_to(root, d.span);
     // Where the ancestors' own errors (a missing field) would be reported: a patch that makes
     // one of those appear has caused it, so it is not kept.
@@ -239,7 +261,7 @@ fn patch(root: &Value, d: &Diagnostic, attempts: &mut usize) -> Option<(Value, S
         .collect();
     let mut try_edit = |edited: Option<Value>, span: Span| -> Option<(Value, Span)> {
         let edited = edited?;
-        if *attempts > MAX_ATTEMPTS {
+        if *attempts >= budget {
             return None;
         }
         *attempts += 1;

@@ -243,3 +243,16 @@ fn functions_outside_their_domain_are_located_errors() {
     );
     check(&radius("1 + 7 % 0"), &["1:37: division by zero"]);
 }
+
+#[test]
+fn a_flood_of_errors_stops_after_100_and_says_so() {
+    let children = vec!["Sphre(radius: 1)"; 150].join(", ");
+    let got = diagnostics(&format!("Scene(root: Union([{children}]))"));
+    assert_eq!(got.len(), 101);
+    assert!(got[99].contains("unknown name `Sphre`"), "{}", got[99]);
+    assert!(
+        got[100].contains("too many errors: stopped after 100"),
+        "{}",
+        got[100]
+    );
+}

@@ -187,21 +187,26 @@ impl<'a> Renderer<'a> {
     }
 
     /// How much of a light at distance `maxt` along `rd` reaches `ro` (0 = fully shadowed),
-    /// and the steps the shadow ray took.
+    /// and the steps the shadow ray took: the prelude's `shadow_hard`, `shadow_soft` and
+    /// `shadow_soft_improved`, in the variant the program's accelerations select.
     pub fn shadow(&self, mode: Shadow, ro: Vec3, rd: Vec3, maxt: f32) -> (f32, u32) {
         let eps = self.program.settings.epsilon;
         let exit = self.program.accel.shadow_exit;
+        let soft = matches!(mode, Shadow::Soft { .. });
         if exit && self.planes(ro, rd) < maxt {
             return (0.0, 0);
         }
-        let end = if exit {
+        // Only a hard shadow ray may stop where it leaves the scene's bound: nothing beyond it
+        // can block the light, but a soft one's running minimum of k·h/t still falls while it
+        // passes beside the bound, and stopping there cut the penumbra (issue 11).
+        let end = if exit && !soft {
             maxt.min(self.span(ro, rd).1)
         } else {
             maxt
         };
         let mut res = 1.0f32;
         let mut t = self.k.shadow_start;
-        let mut ph = 1e10f32;
+        let mut ph = 1e20f32;
         for i in 0..self.k.shadow_steps {
             if t >= end {
                 return (Self::shadow_value(mode, res), i);
@@ -214,13 +219,19 @@ impl<'a> Renderer<'a> {
                 Shadow::None | Shadow::Hard => {}
                 Shadow::Soft { k, improved: false } => res = res.min(k * h / t),
                 Shadow::Soft { k, improved: true } => {
-                    let y = h * h / (2.0 * ph);
+                    // The closest approach between this sample and the previous one, ph
+                    // back, is put y back from here at distance d. Where the field grows fast
+                    // (y > ph, as on a ray moving straight away from a surface or an edge)
+                    // that point fell behind the previous sample at almost distance 0, which
+                    // the samples contradict: a dark spot on a lit surface. Clamped to the
+                    // previous sample, d >= ph there and t - y > 0.
+                    let y = (h * h / (2.0 * ph)).min(ph);
                     let d = (h * h - y * y).max(0.0).sqrt();
-                    res = res.min(k * d / (t - y).max(0.0));
+                    res = res.min(k * d / (t - y));
                     ph = h;
                 }
             }
-            if exit && matches!(mode, Shadow::Soft { .. }) && res < sdfc_ir::SHADOW_DARK {
+            if exit && soft && res < sdfc_ir::SHADOW_DARK {
                 return (0.0, i + 1);
             }
             t += h;
