@@ -27,6 +27,15 @@ fn scratch(name: &str, text: &str) -> String {
     path.to_string_lossy().into_owned()
 }
 
+/// The text of a committed regression input (tests/regressions, also read by regressions.rs).
+fn regression(name: &str) -> String {
+    std::fs::read_to_string(format!(
+        "{}/../../tests/regressions/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap()
+}
+
 /// `sdfc check` on `scene` exits 1 and prints exactly the errors `expected` (each
 /// `line:col: message`), in this order, then "could not compile ... due to N previous errors".
 fn check(name: &str, scene: &str, expected: &[&str]) {
@@ -61,32 +70,41 @@ fn check(name: &str, scene: &str, expected: &[&str]) {
 
 #[test]
 fn rotate_without_an_angle_is_reported_at_the_rotate() {
-    // ../shared/repros/rotate_missing_angle_location.ron (it was reported at 1:1).
+    // It was reported at 1:1, the comment at the top of the file.
     check(
         "rotate.ron",
-        "// `Rotate` with neither form of rotation.\nScene(\n    root: Union([\n        Sphere(radius: 1),\n        Rotate(child: Box(half_size: 1)),\n    ]),\n)\n",
-        &["5:9: `Rotate` needs `axis` and `degrees`, or `euler`"],
+        &regression("rotate_missing_angle_location.ron"),
+        &["7:9: `Rotate` needs `axis` and `degrees`, or `euler`"],
     );
 }
 
 #[test]
 fn a_material_measuring_a_shape_painted_with_itself_is_a_located_error() {
-    // ../shared/repros/panic_bands_material_cycle.ron (every command panicked).
-    let scene = "Scene(\n    defs: {\"g\": Material(name: \"m\", child: Sphere(radius: 1))},\n    root: Ref(\"g\"),\n    materials: {\"m\": (texture: DistanceBands(to: \"g\"))},\n)\n";
+    // Every command panicked ("checked: material exists").
+    let scene = regression("panic_bands_material_cycle.ron");
     check(
         "cycle.ron",
-        scene,
-        &["4:50: material `m` measures definition `g`, which is painted with `m` itself"],
+        &scene,
+        &["9:50: material `m` measures definition `g`, which is painted with `m` itself"],
     );
-    let path = scratch("cycle.ron", scene);
+    let path = scratch("cycle.ron", &scene);
+    let png = scratch("cycle.png", "");
     for args in [
         vec!["compile", path.as_str(), "--target", "wgsl"],
         vec!["eval", path.as_str(), "0", "0", "0"],
+        vec![
+            "render",
+            path.as_str(),
+            "-o",
+            png.as_str(),
+            "--device",
+            "cpu",
+        ],
     ] {
         let out = sdfc(&args, &[]);
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
-        assert!(err.contains(&format!("{path}:4:50:")), "{args:?}: {err}");
+        assert!(err.contains(&format!("{path}:9:50:")), "{args:?}: {err}");
         assert!(!err.contains("internal compiler error"), "{err}");
     }
 }
