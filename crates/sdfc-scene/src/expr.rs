@@ -922,6 +922,33 @@ mod tests {
     }
 
     #[test]
+    fn power_is_right_associative_and_binds_tighter_than_minus() {
+        assert_eq!(value("-2^2", 0.0), -4.0);
+        assert_eq!(value("2^3^2", 0.0), 512.0);
+        assert_eq!(value("2^-1", 0.0), 0.5);
+        assert_eq!(value("3 * 2^2", 0.0), 12.0);
+        assert_eq!(value("(0 - 2)^2", 0.0), f32::powf(-2.0, 2.0));
+    }
+
+    #[test]
+    fn percent_is_floored_mod_at_the_level_of_times() {
+        assert_eq!(value("7 % 3", 0.0), 1.0);
+        assert_eq!(value("-7 % 3", 0.0), 2.0);
+        assert_eq!(value("2 * 3 % 4", 0.0), 2.0);
+        assert_eq!(value("1 + 5 % 3", 0.0), 3.0);
+        assert_eq!(value("time % 2", 3.5), 1.5);
+    }
+
+    #[test]
+    fn new_functions_evaluate() {
+        assert_eq!(value("round(2.5) + round(3.5)", 0.0), 6.0);
+        assert_eq!(value("ceil(1.2)", 0.0), 2.0);
+        assert!((value("atan2(1, 1)", 0.0) - std::f32::consts::FRAC_PI_4).abs() < 1e-6);
+        assert!((value("log(exp(3))", 0.0) - 3.0).abs() < 1e-5);
+        assert!((value("asin(1) + acos(1)", 0.0) - std::f32::consts::FRAC_PI_2).abs() < 1e-6);
+    }
+
+    #[test]
     fn errors_point_inside_the_string() {
         assert_eq!(error_at("sin(time").0, 3);
         assert_eq!(error_at("1 + foo").0, 4);
