@@ -473,19 +473,39 @@ impl Gen<'_> {
             }
             Node::Round { r, .. } => Ex::bin(BinOp::Sub, d, self.e(*r)),
             Node::Onion { t, .. } => Ex::bin(BinOp::Sub, Ex::call("abs", vec![d]), self.e(*t)),
-            Node::Corrected { lc, lo, hi, child } => {
+            Node::Corrected {
+                lc,
+                lo,
+                hi,
+                radius,
+                child,
+            } => {
                 let (centre, half) = sdfc_ir::node::box_centre_half(*lo, *hi);
                 let v = |a: [f32; 3]| Ex::vec3(Ex::F(a[0]), Ex::F(a[1]), Ex::F(a[2]));
-                let local = Ex::bin(BinOp::Sub, p.clone(), v(centre));
+                let local = if centre == [0.0; 3] {
+                    p.clone()
+                } else {
+                    Ex::bin(BinOp::Sub, p.clone(), v(centre))
+                };
+                let warp = self.p.graph.node(*child);
+                let axis = sdfc_ir::node::warp_axis(warp).expect("lowering corrects only warps");
                 let mut args = vec![d, Ex::F(f32::from_bits(*lc))];
-                args.extend(self.stretch(self.p.graph.node(*child), p));
-                Ex::call(
+                args.extend(self.stretch(warp, p));
+                let bounds = Ex::call(
                     "max",
                     vec![
-                        Ex::call("sd_box", vec![local, v(half)]),
-                        Ex::call("warp_bound", args),
+                        Ex::call("sd_box", vec![local.clone(), v(half)]),
+                        Ex::call(
+                            "sd_cylinder",
+                            vec![
+                                swizzle(local, axis),
+                                Ex::F(f32::from_bits(*radius)),
+                                Ex::F(half[axis as usize]),
+                            ],
+                        ),
                     ],
-                )
+                );
+                Ex::call("max", vec![bounds, Ex::call("warp_bound", args)])
             }
             _ => d,
         }

@@ -12,9 +12,9 @@ const GRID: usize = 72;
 
 fn main() {
     println!(
-        "| scene | time | warp | smallest safe divisor | sdfc's divisor near the surface: mean / max | max / smallest safe |"
+        "| scene | time | warp | smallest safe divisor | sdfc's divisor near the surface: mean / max | max / smallest safe | true distance / field: mean / max | true distance / raw warped field: max |"
     );
-    println!("| --- | ---: | --- | ---: | ---: | ---: |");
+    println!("| --- | ---: | --- | ---: | ---: | ---: | ---: | ---: |");
     for arg in std::env::args().skip(1) {
         let (file, time) = match arg.split_once('@') {
             Some((f, t)) => (f.to_string(), t.parse::<f32>().expect("a time")),
@@ -59,6 +59,7 @@ fn main() {
             }
             // Query points outside the shape, near it (true distance 0.02 .. 0.5).
             let (mut safe, mut sum, mut max, mut count) = (0.0f32, 0.0f32, 0.0f32, 0);
+            let (mut under, mut under_max, mut raw_max) = (0.0f32, 0.0f32, 0.0f32);
             let mut seed = 12345u32;
             let mut rnd = || {
                 seed ^= seed << 13;
@@ -83,17 +84,22 @@ fn main() {
                     continue;
                 }
                 safe = safe.max(d / truth);
-                let applied = d / frame.distance_of(n, p);
+                let field = frame.distance_of(n, p);
+                let applied = d / field;
+                under += truth / field;
+                under_max = under_max.max(truth / field);
+                raw_max = raw_max.max(truth / d);
                 sum += applied;
                 max = max.max(applied);
                 count += 1;
             }
             let name = program.graph.node(child).name();
             println!(
-                "| {} | {time} | {name} | {safe:.2} | {:.2} / {max:.2} | {:.2} |",
+                "| {} | {time} | {name} | {safe:.2} | {:.2} / {max:.2} | {:.2} | {:.2} / {under_max:.2} | {raw_max:.2} |",
                 file.rsplit('/').next().unwrap_or(&file),
                 sum / count.max(1) as f32,
-                max / safe
+                max / safe,
+                under / count.max(1) as f32,
             );
         }
     }

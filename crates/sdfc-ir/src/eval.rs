@@ -187,11 +187,7 @@ impl<'a> Frame<'a> {
                 let q = axis_frame(p, axis);
                 Vec2::new(q.xz().length() - self.e(major), q.y).length() - self.e(minor)
             }
-            Node::Cylinder { r, h, axis } => {
-                let q = axis_frame(p, axis);
-                let d = Vec2::new(q.xz().length(), q.y).abs() - Vec2::new(self.e(r), self.e(h));
-                d.x.max(d.y).min(0.0) + d.max(Vec2::ZERO).length()
-            }
+            Node::Cylinder { r, h, axis } => sd_cylinder(axis_frame(p, axis), self.e(r), self.e(h)),
             Node::Capsule { r, h, axis } => {
                 let mut q = axis_frame(p, axis);
                 let h = self.e(h);
@@ -342,13 +338,29 @@ impl<'a> Frame<'a> {
             Node::Stretch { s, .. } => d * self.v(s).min_element(),
             Node::Round { r, .. } => d - self.e(r),
             Node::Onion { t, .. } => d.abs() - self.e(t),
-            Node::Corrected { lc, lo, hi, child } => {
+            Node::Corrected {
+                lc,
+                lo,
+                hi,
+                radius,
+                child,
+            } => {
                 let warp = self.program.graph.node(child);
                 let (centre, half) = crate::node::box_centre_half(lo, hi);
+                let local = p - Vec3::from(centre);
                 // Lowering only corrects warps; anything else needs no step solving.
-                Stretch::of(warp, p.to_array(), |e| self.e(e))
-                    .map_or(d, |st| corrected(d, f32::from_bits(lc), &st))
-                    .max(sd_box(p - Vec3::from(centre), Vec3::from(half)))
+                let Some(axis) = crate::node::warp_axis(warp) else {
+                    return d.max(sd_box(local, Vec3::from(half)));
+                };
+                let st = Stretch::of(warp, p.to_array(), |e| self.e(e)).expect("a warp");
+                let cylinder = sd_cylinder(
+                    axis_frame(local, axis),
+                    f32::from_bits(radius),
+                    half[axis as usize],
+                );
+                corrected(d, f32::from_bits(lc), &st)
+                    .max(sd_box(local, Vec3::from(half)))
+                    .max(cylinder)
             }
             Node::Bounded { lo, hi, .. } => {
                 let (centre, half) = crate::node::box_centre_half(lo, hi);
@@ -515,6 +527,12 @@ fn glsl_sign(x: f32) -> f32 {
     } else {
         0.0
     }
+}
+
+/// The exact distance to the cylinder of radius `r` and half-height `h` along y.
+pub fn sd_cylinder(q: Vec3, r: f32, h: f32) -> f32 {
+    let d = Vec2::new(q.xz().length(), q.y).abs() - Vec2::new(r, h);
+    d.x.max(d.y).min(0.0) + d.max(Vec2::ZERO).length()
 }
 
 /// The exact box distance.

@@ -5,7 +5,7 @@ use std::collections::HashMap;
 
 use sdfc_scene::{self as scene, Diagnostic, ErrorKind, Scene, Span, Tree};
 
-use crate::bounds::{Aabb, Bounds};
+use crate::bounds::{Aabb, Bounds, taper_factor_min};
 use crate::expr::{E, ExprPool, Func, V3};
 use crate::lipschitz::{lipschitz, warp_factor};
 use crate::node::{Graph, N, Node};
@@ -664,7 +664,21 @@ impl Lowerer<'_> {
             // Folded away (an identity warp): nothing to correct.
             return Ok(warp);
         }
+        // The radius about the warp's axis that holds the warped shape.
+        let radius = match *self.graph.node(warp) {
+            Node::Taper {
+                axis, base, rate, ..
+            } => {
+                let a = axis as usize;
+                let f_min =
+                    taper_factor_min(&self.pool, base, rate, child_bound.lo[a], child_bound.hi[a]);
+                child_bound.radius_about(a) / f_min
+            }
+            Node::Twist { axis, .. } => child_bound.radius_about(axis as usize),
+            _ => child_bound.radius_about(2),
+        };
         Ok(self.build(Node::Corrected {
+            radius: radius.to_bits(),
             lc: lipschitz(
                 &self.graph,
                 &self.pool,

@@ -88,11 +88,15 @@ pub enum Node {
     /// A warp (`child` is a [`Node::Twist`], [`Node::Taper`] or [`Node::Bend`]) made a valid,
     /// 1-Lipschitz bound: the warped distance `d` becomes the step `s` solving
     /// `s · G(s) = |d|`, `G(s)` the warp's stretch within `s` of the point times the child's
-    /// own bound `lc` (bits), and is then at least the distance to the box `lo..hi` (bits).
+    /// own bound `lc` (bits), and is then at least the distance to the box `lo..hi` (bits)
+    /// and to the capped cylinder of radius `radius` (bits) about the warp's axis
+    /// ([`warp_axis`]) spanning the box along it, so that far away it grows like the true
+    /// distance and its level sets are round where the warp sweeps a round volume.
     Corrected {
         lc: u32,
         lo: [u32; 3],
         hi: [u32; 3],
+        radius: u32,
         child: N,
     },
     /// A child whose zero set lies inside the box `lo..hi` (stored as bits). As a union's
@@ -200,6 +204,15 @@ impl Node {
             _ => {}
         }
         node
+    }
+}
+
+/// The axis a warp turns or scales about (a bend turns about z); `None` for other nodes.
+pub fn warp_axis(warp: &Node) -> Option<u8> {
+    match *warp {
+        Node::Twist { axis, .. } | Node::Taper { axis, .. } => Some(axis),
+        Node::Bend { .. } => Some(2),
+        _ => None,
     }
 }
 

@@ -10,6 +10,10 @@ use crate::schema::{
 use crate::span::Span;
 use crate::suggest::did_you_mean;
 
+/// The largest magnitude a number may have: lengths of vectors square their components, and
+/// beyond about 1.8e19 that overflows a 32-bit float.
+const MAX_MAGNITUDE: f32 = 1e18;
+
 /// The camera presets every scene has.
 pub const CAMERA_PRESETS: [&str; 3] = ["front", "top", "angled"];
 
@@ -88,6 +92,14 @@ impl Checker<'_> {
                 s.span,
                 format!("`{what}` is not a finite number ({v})"),
                 "evaluates to infinity or NaN".into(),
+            );
+            return;
+        }
+        if v.abs() > MAX_MAGNITUDE {
+            self.value_error(
+                s.span,
+                format!("`{what}` is {v:e}, beyond the largest size sdfc renders (1e18)"),
+                "32-bit float distances overflow when squared beyond this".into(),
             );
             return;
         }

@@ -188,8 +188,29 @@ fn no_target_prints_a_non_finite_literal() {
             "{target}:\n{text}"
         );
         assert!(!err.contains("panicked"), "{err}");
-        if !out.status.success() {
-            assert_eq!(out.status.code(), Some(1), "{err}");
-        }
+        assert_eq!(out.status.code(), Some(1), "{err}");
+        assert!(err.contains("huge.ron:1:28: `radius` is 1e20"), "{err}");
+    }
+}
+
+#[test]
+fn sizes_beyond_what_f32_distances_hold_are_located_errors() {
+    // Lengths square their components: past ~1.8e19 they overflow to inf and NaN. The
+    // second scene is a fuzz find (a band texture measuring a far definition).
+    for (scene, at) in [
+        (
+            "Scene(root: Scale(by: 1e30, child: Sphere(radius: 1)))",
+            "1:23",
+        ),
+        (
+            "Scene(defs: {\"d0\": Translate(by: (3.4e38, 0, -0.75), child: Sphere(radius: 3e38))}, root: Ref(\"d0\"), materials: {\"m1\": (texture: DistanceBands(to: \"d0\", period: 1.7))})",
+            "1:35",
+        ),
+    ] {
+        let path = scratch("far.ron", scene);
+        let out = sdfc(&["check", &path], &[]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{scene}: {err}");
+        assert!(err.contains(&format!("far.ron:{at}:")), "{scene}: {err}");
     }
 }
