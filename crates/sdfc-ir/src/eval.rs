@@ -505,7 +505,7 @@ impl<'a> Frame<'a> {
 
 /// A cell-local coordinate `q` (period `s`) seen from the neighbouring cell on its side.
 pub fn repeat_near(q: f32, s: f32) -> f32 {
-    q - s * glsl_sign(q)
+    q - s * sign(q)
 }
 
 /// Coordinate `x` seen from the neighbouring one of `n` cells of size `s` on its side
@@ -514,12 +514,12 @@ pub fn repeat_limited_near(x: f32, s: f32, n: f32) -> f32 {
     let c = (n - 1.0) * 0.5;
     let id = (x / s + c).round_ties_even().clamp(0.0, n - 1.0);
     let q = x - s * (id - c);
-    let other = (id + glsl_sign(q)).clamp(0.0, n - 1.0);
+    let other = (id + sign(q)).clamp(0.0, n - 1.0);
     x - s * (other - c)
 }
 
-/// GLSL's and WGSL's `sign`: 0 at 0.
-fn glsl_sign(x: f32) -> f32 {
+/// GLSL's and WGSL's `sign`: 0 at 0 (Rust's `signum` gives 1).
+pub fn sign(x: f32) -> f32 {
     if x > 0.0 {
         1.0
     } else if x < 0.0 {

@@ -9,24 +9,13 @@ pub fn ray(frag: Vec2, resolution: Vec2, eye: Vec3, target: Vec3, fov_y: f32) ->
     let mut right = forward.cross(Vec3::Y);
     if right.length() < 1e-4 {
         // Looking straight up or down: keep +X to the right.
-        right = forward.cross(Vec3::new(0.0, 0.0, sign(forward.y)));
+        right = forward.cross(Vec3::new(0.0, 0.0, sdfc_ir::eval::sign(forward.y)));
     }
     let right = right.normalize();
     let up = right.cross(forward);
     let ndc = Vec2::new(2.0 * frag.x - resolution.x, resolution.y - 2.0 * frag.y) / resolution.y;
     let h = (0.5 * fov_y).tan();
     (forward + h * (ndc.x * right + ndc.y * up)).normalize()
-}
-
-/// GLSL/WGSL `sign`.
-pub fn sign(x: f32) -> f32 {
-    if x > 0.0 {
-        1.0
-    } else if x < 0.0 {
-        -1.0
-    } else {
-        0.0
-    }
 }
 
 #[cfg(test)]
