@@ -36,6 +36,7 @@ CASES = [
         ("not a finite number", "Scene(root: Sphere(radius: NaN))"),
         ("out of f32 range", "Scene(root: Sphere(radius: 1e39))"),
         ("denormal", "Scene(root: Sphere(radius: 1e-40))"),
+        ("a size too large to render", "Scene(root: Sphere(radius: 1e20))"),
         ("zero-length normal", "Scene(root: Plane(normal: (0, 0, 0)))"),
         ("repetition cell too small", "Scene(root: Repeat(period: 4, child: Sphere(radius: 3)))"),
         ("march steps out of range", "Scene(root: Sphere(radius: 1), render: (max_steps: 1000000))"),

@@ -31,6 +31,24 @@ fn project(cam: &sdfc_ir::Camera, x: Vec3) -> (f32, f32) {
     (d.dot(right) * k, d.dot(up) * k)
 }
 
+/// Asserts that every corner of `focus` lands inside a 4:3 frame of `cam`.
+fn assert_framed(what: &str, cam: &sdfc_ir::Camera, focus: &sdfc_ir::bounds::Aabb) {
+    for corner in 0..8 {
+        let x = Vec3::from(std::array::from_fn::<f32, 3, _>(|i| {
+            if corner >> i & 1 == 1 {
+                focus.hi[i]
+            } else {
+                focus.lo[i]
+            }
+        }));
+        let (sx, sy) = project(cam, x);
+        assert!(
+            sx.abs() <= 4.0 / 3.0 && sy.abs() <= 1.0,
+            "{what}: the corner {x} is out of the frame ({sx}, {sy})"
+        );
+    }
+}
+
 #[test]
 fn every_preset_frames_every_scene() {
     let mut files = vec![];
@@ -51,20 +69,7 @@ fn every_preset_frames_every_scene() {
                 continue;
             }
             let cam = p.camera(name).unwrap();
-            for corner in 0..8 {
-                let x = Vec3::from(std::array::from_fn::<f32, 3, _>(|i| {
-                    if corner >> i & 1 == 1 {
-                        focus.hi[i]
-                    } else {
-                        focus.lo[i]
-                    }
-                }));
-                let (sx, sy) = project(&cam, x);
-                assert!(
-                    sx.abs() <= 4.0 / 3.0 && sy.abs() <= 1.0,
-                    "{path}: the `{name}` preset leaves the corner {x} out of the frame ({sx}, {sy})"
-                );
-            }
+            assert_framed(&format!("{path}: the `{name}` preset"), &cam, &focus);
         }
     }
 }
@@ -86,4 +91,32 @@ fn a_spinning_cube_is_bounded_where_it_spins() {
     assert!(b.lo[0] >= 5.0 - r && b.hi[0] <= 5.0 + r, "{b:?}");
     assert!(b.lo[1] >= -1.0 - 1e-4 && b.hi[1] <= 1.0 + 1e-4, "{b:?}");
     assert!(b.lo[2] >= -r && b.hi[2] <= r, "{b:?}");
+}
+
+#[test]
+fn the_table_with_a_vase_is_framed_by_every_preset() {
+    // ../shared/repros/preset_crops_scene.ron: at 0.85x the documented distance the angled
+    // preset cut off the front table leg.
+    let src = r#"Scene(
+        defs: { "leg": Translate(by: (1.8, 0.7, 0.8), child: Cylinder(radius: 0.1, half_height: 0.7)) },
+        root: Union([
+            Translate(by: (0, 1.5, 0), child: Box(half_size: (2, 0.1, 1))),
+            Mirror(axes: [X, Z], child: Ref("leg")),
+            Translate(by: (0.6, 2.2, 0), child: Capsule(radius: 0.3, half_height: 0.3)),
+        ]),
+    )"#;
+    let loaded = sdfc_scene::from_bytes("table.ron", src.as_bytes()).unwrap();
+    let p = sdfc_ir::compile(&loaded).unwrap();
+    let focus = sdfc_ir::focus_bound(&p.graph, &p.pool, p.root);
+    let (centre, half) = focus.centre_half();
+    let documented = Vec3::from(half).length() / 22.5f32.to_radians().sin() * 1.05;
+    for name in ["front", "top", "angled"] {
+        let cam = p.camera(name).unwrap();
+        let dist = (Vec3::from(cam.position) - Vec3::from(centre)).length();
+        assert!(
+            (dist - documented).abs() < 1e-3 * documented,
+            "{name}: {dist} vs {documented}"
+        );
+        assert_framed(name, &cam, &focus);
+    }
 }
