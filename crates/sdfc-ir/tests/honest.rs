@@ -104,3 +104,28 @@ fn a_bent_bar_reads_its_distance_above_it() {
         3.0,
     );
 }
+
+#[test]
+fn an_animated_twist_costs_nothing_while_it_is_still() {
+    // Appendix C's twist is sin(time) * 22.5 degrees per unit squared: at time 0 it is the
+    // identity, and its correction must divide by nothing (a worst case over all time would
+    // divide by about 14 at every frame).
+    let path = format!(
+        "{}/../../scenes/appendix/twisted_torus.ron",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let p = sdfc_ir::compile(&sdfc_scene::load(&path).unwrap()).unwrap();
+    let still = Frame::new(&p, 0.0);
+    for x in [
+        Vec3::new(4.5, 0.0, 0.0),
+        Vec3::new(0.0, 2.0, 0.0),
+        Vec3::new(1.0, 1.0, 3.5),
+    ] {
+        let torus = (glam::Vec2::new(x.x, x.z).length() - 3.0).hypot(x.y) - 1.0;
+        let d = still.distance(x);
+        assert!(
+            (d - torus).abs() < 1e-4,
+            "at {x}: {d}, the torus is {torus}"
+        );
+    }
+}
