@@ -33,6 +33,27 @@ pub enum Command {
         /// Write to this file instead of standard output (`-` is standard output).
         #[arg(short, long)]
         output: Option<String>,
+        /// Write nothing; exit 0 if EXPECTED holds exactly this output, else print a unified
+        /// diff and exit 1.
+        #[arg(long, value_name = "EXPECTED", conflicts_with = "output")]
+        check: Option<String>,
+        #[command(flatten)]
+        accel: AccelArgs,
+    },
+    /// Write (or with --check, verify) the shaders of every scene under a folder: one file per
+    /// scene and target, named OUT/<path under DIR without .ron>.wgsl or .<target>.glsl.
+    Snapshot {
+        /// The folder of scenes: every `.ron` file under it, recursively.
+        dir: String,
+        /// The folder the shaders go to.
+        #[arg(long, value_name = "OUTDIR")]
+        out: String,
+        /// Targets, comma-separated (default: all five).
+        #[arg(long, value_enum, value_delimiter = ',', value_name = "LIST")]
+        targets: Vec<TargetArg>,
+        /// Write nothing; report each stale, missing or extra file and exit 1 if there is any.
+        #[arg(long)]
+        check: bool,
         #[command(flatten)]
         accel: AccelArgs,
     },

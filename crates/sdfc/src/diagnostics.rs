@@ -1,65 +1,46 @@
-//! Renders errors once, at the edge: rustc-style snippets with file:line:column.
+//! Reports errors once, at the edge: scene diagnostics as the library renders them
+//! (rustc-style, file:line:column), coloured only where the environment allows.
 
-use codespan_reporting::diagnostic::{Diagnostic as Report, Label};
-use codespan_reporting::files::SimpleFile;
-use codespan_reporting::term::{
-    self,
-    termcolor::{ColorChoice, StandardStream},
-};
-use sdfc_scene::{Diagnostic, LoadError, Span};
+use codespan_reporting::term::termcolor::ColorChoice;
+use sdfc::Style;
 use std::io::IsTerminal;
 
 /// Everything that can make a command fail.
 #[derive(Debug)]
 pub enum Failure {
-    /// A scene that could not be loaded.
-    Load(Box<LoadError>),
-    /// A scene problem found after loading (lowering), with its source.
-    Scene {
-        path: String,
-        source: String,
-        diagnostic: Box<Diagnostic>,
-    },
+    /// A scene that could not be loaded or compiled (its diagnostics), or rendered.
+    Sdfc(Box<sdfc::Error>),
     /// A problem that is not about a scene's text (bad output path, stdin line, compiler bug).
     Plain(String),
+}
+
+impl From<sdfc::Error> for Failure {
+    fn from(e: sdfc::Error) -> Failure {
+        Failure::Sdfc(Box::new(e))
+    }
 }
 
 impl Failure {
     /// Prints the failure to standard error.
     pub fn report(&self) {
         match self {
-            Failure::Load(e) => match e.as_ref() {
-                LoadError::Scene {
-                    path,
-                    source_text,
-                    diagnostics,
-                } => {
-                    for d in diagnostics {
-                        emit(path, source_text, d);
-                    }
-                    eprintln!("{}", summary(path, diagnostics.len()));
-                }
-                other => eprintln!("error: {other}"),
+            Failure::Sdfc(e) => match e.diagnostics() {
+                Some(d) => eprint!("{}", d.render(style())),
+                None => eprintln!("error: {e}"),
             },
-            Failure::Scene {
-                path,
-                source,
-                diagnostic,
-            } => {
-                emit(path, source, diagnostic);
-                eprintln!("{}", summary(path, 1));
-            }
             Failure::Plain(msg) => eprintln!("error: {msg}"),
         }
     }
 }
 
-/// The closing line after a file's diagnostics, as rustc writes it.
-fn summary(path: &str, count: usize) -> String {
-    format!(
-        "error: could not compile `{path}` due to {count} previous error{}",
-        if count == 1 { "" } else { "s" }
-    )
+/// How diagnostics on standard error are written, from [`color_choice`].
+fn style() -> Style {
+    match color_choice() {
+        ColorChoice::Always | ColorChoice::AlwaysAnsi => Style::Ansi,
+        // Auto still honours TERM=dumb.
+        ColorChoice::Auto if std::env::var_os("TERM").is_none_or(|t| t != "dumb") => Style::Ansi,
+        _ => Style::Plain,
+    }
 }
 
 /// Whether diagnostics on standard error are coloured: `NO_COLOR` (any non-empty value) turns
@@ -81,38 +62,9 @@ fn choose_color(no_color: bool, force: bool, terminal: bool) -> ColorChoice {
     } else if force {
         ColorChoice::Always
     } else if terminal {
-        // Auto still honours TERM=dumb.
         ColorChoice::Auto
     } else {
         ColorChoice::Never
-    }
-}
-
-/// Clips a span to its first line, so a many-line node underlines only its head.
-fn first_line(source: &str, span: Span) -> std::ops::Range<usize> {
-    let start = span.start.min(source.len());
-    let end = span.end.clamp(start, source.len());
-    let end = source[start..end].find('\n').map_or(end, |i| start + i);
-    start..end.max(start)
-}
-
-fn emit(path: &str, source: &str, d: &Diagnostic) {
-    let (line, col) = d.span.line_col(source);
-    // The first line is greppable on its own: path:line:column: message.
-    let mut report = Report::error().with_message(format!("{path}:{line}:{col}: {}", d.message));
-    let label = Label::primary((), first_line(source, d.span));
-    report = report.with_labels(vec![match &d.label {
-        Some(l) => label.with_message(l.clone()),
-        None => label,
-    }]);
-    if let Some(h) = &d.help {
-        report = report.with_notes(vec![format!("help: {h}")]);
-    }
-    let file = SimpleFile::new(path, source);
-    let writer = StandardStream::stderr(color_choice());
-    let config = term::Config::default();
-    if term::emit(&mut writer.lock(), &config, &file, &report).is_err() {
-        eprintln!("error: {path}:{line}:{col}: {}", d.message);
     }
 }
 
@@ -137,17 +89,5 @@ mod tests {
                 "NO_COLOR={no_color} CLICOLOR_FORCE={force} terminal={terminal}"
             );
         }
-    }
-
-    #[test]
-    fn the_summary_counts_like_rustc() {
-        assert_eq!(
-            summary("a.ron", 1),
-            "error: could not compile `a.ron` due to 1 previous error"
-        );
-        assert_eq!(
-            summary("a.ron", 3),
-            "error: could not compile `a.ron` due to 3 previous errors"
-        );
     }
 }

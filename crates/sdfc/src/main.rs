@@ -1,4 +1,5 @@
-//! The `sdfc` command line: `check`, `compile`, `eval`, `render`, `tasks`, `bench` and `preview`.
+//! The `sdfc` command line: `check`, `compile`, `snapshot`, `eval`, `render`, `tasks`, `bench`
+//! and `preview`.
 
 mod bench;
 mod cli;
@@ -10,6 +11,7 @@ mod progress;
 mod render;
 mod run;
 mod scenes;
+mod snapshot;
 mod zip;
 
 use std::process::ExitCode;

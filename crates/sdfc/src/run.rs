@@ -21,12 +21,7 @@ pub fn compile_file(path: &str) -> Result<sdfc_ir::Program, Failure> {
 
 /// Loads and lowers a scene file with the accelerations `accel`.
 pub fn compile_with(path: &str, accel: sdfc_ir::Accel) -> Result<sdfc_ir::Program, Failure> {
-    let loaded = sdfc_scene::load(path).map_err(|e| Failure::Load(Box::new(e)))?;
-    sdfc_ir::compile_with(&loaded, accel).map_err(|diagnostic| Failure::Scene {
-        path: loaded.path.clone(),
-        source: loaded.source.clone(),
-        diagnostic: Box::new(diagnostic),
-    })
+    Ok(sdfc::Scene::load(path)?.compile(accel)?.into_program())
 }
 
 /// Runs one command line.
@@ -58,21 +53,39 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             target,
             stage,
             output,
+            check,
             accel,
         } => {
             let accel = accel.resolve().map_err(Failure::Plain)?;
-            let target: sdfc_codegen::Target = target.into();
-            let stage: sdfc_codegen::Stage = stage.into();
-            if target == sdfc_codegen::Target::Shadertoy && stage == sdfc_codegen::Stage::Vertex {
+            let options = sdfc::Options::new(target.into())
+                .stage(stage.into())
+                .accel(accel);
+            if options.target == sdfc::Target::Shadertoy && options.stage == sdfc::Stage::Vertex {
                 return Err(Failure::Plain(
                     "Shadertoy has no vertex stage: compile the fragment shader and paste it alone"
                         .into(),
                 ));
             }
-            let program = compile_with(&file, accel)?;
-            let text = sdfc_codegen::generate(&program, target, stage)
-                .map_err(|e| Failure::Plain(e.to_string()))?;
-            output::write(output.as_deref(), &text)
+            let text = sdfc::Scene::load(&file)?.shader(&options)?;
+            match check {
+                Some(expected) => crate::snapshot::check_one(&expected, &text, &file, options.target),
+                None => output::write(output.as_deref(), &text),
+            }
+        }
+        Command::Snapshot {
+            dir,
+            out,
+            targets,
+            check,
+            accel,
+        } => {
+            let accel = accel.resolve().map_err(Failure::Plain)?;
+            let targets: Vec<sdfc::Target> = if targets.is_empty() {
+                sdfc::Target::ALL.to_vec()
+            } else {
+                targets.into_iter().map(Into::into).collect()
+            };
+            crate::snapshot::run(&dir, &out, &targets, check, accel)
         }
         Command::Eval {
             file,

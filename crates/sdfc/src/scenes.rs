@@ -34,11 +34,7 @@ pub const TASKS: [(&str, &str); 6] = [
 
 /// Lowers a built-in scene with the default accelerations; diagnostics name it `path`.
 pub fn compile(path: &str, text: &str) -> Result<sdfc_ir::Program, Failure> {
-    let loaded =
-        sdfc_scene::from_bytes(path, text.as_bytes()).map_err(|e| Failure::Load(Box::new(e)))?;
-    sdfc_ir::compile(&loaded).map_err(|diagnostic| Failure::Scene {
-        path: loaded.path.clone(),
-        source: loaded.source.clone(),
-        diagnostic: Box::new(diagnostic),
-    })
+    Ok(sdfc::Scene::parse(path, text)?
+        .compile(sdfc::Accel::default())?
+        .into_program())
 }
