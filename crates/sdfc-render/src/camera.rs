@@ -3,13 +3,17 @@
 
 use glam::{Vec2, Vec3};
 
+/// GLSL's and WGSL's `sign` (0 at 0), the evaluator's: cameras built here and in the
+/// preview pick the same fallback axis as the shaders.
+pub use sdfc_ir::eval::sign;
+
 /// The unit ray direction through pixel `frag` of an image of `resolution`.
 pub fn ray(frag: Vec2, resolution: Vec2, eye: Vec3, target: Vec3, fov_y: f32) -> Vec3 {
     let forward = (target - eye).normalize();
     let mut right = forward.cross(Vec3::Y);
     if right.length() < 1e-4 {
         // Looking straight up or down: keep +X to the right.
-        right = forward.cross(Vec3::new(0.0, 0.0, sdfc_ir::eval::sign(forward.y)));
+        right = forward.cross(Vec3::new(0.0, 0.0, sign(forward.y)));
     }
     let right = right.normalize();
     let up = right.cross(forward);
