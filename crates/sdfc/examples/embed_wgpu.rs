@@ -19,8 +19,13 @@ const SCENE: &str = r#"Scene(
 const WIDTH: u32 = 64;
 const HEIGHT: u32 = 48;
 
-/// Draws the scene on the first adapter wgpu finds and checks it against the CPU renderer.
-pub fn main() -> Result<(), Box<dyn std::error::Error>> {
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    run().map(|_| ())
+}
+
+/// Draws the scene on the first adapter wgpu finds and checks it against the CPU renderer;
+/// `false` when there is no adapter to draw on.
+pub fn run() -> Result<bool, Box<dyn std::error::Error>> {
     let compiled = Scene::parse("embedded.ron", SCENE)?.compile(Accel::default())?;
     let wgsl = compiled.shader(Target::Wgsl, Stage::Fragment)?;
     let options = RenderOptions::new(WIDTH, HEIGHT);
@@ -35,7 +40,7 @@ pub fn main() -> Result<(), Box<dyn std::error::Error>> {
         Ok(adapter) => adapter,
         Err(e) => {
             println!("no GPU adapter ({e}); nothing to draw here");
-            return Ok(());
+            return Ok(false);
         }
     };
     let (device, queue) = pollster::block_on(adapter.request_device(&Default::default()))?;
@@ -198,5 +203,5 @@ pub fn main() -> Result<(), Box<dyn std::error::Error>> {
     if differ * 100 > rgba.len() {
         return Err(format!("{differ} channels differ from the CPU renderer").into());
     }
-    Ok(())
+    Ok(true)
 }
