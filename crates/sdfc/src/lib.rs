@@ -58,12 +58,34 @@
 //! # Ok::<(), sdfc::Error>(())
 //! ```
 //!
+//! ## At build time
+//!
+//! A crate that ships scenes can compile them in its `build.rs` (with `sdfc` as a build
+//! dependency, `default-features = false`) and `include_str!` the result; a broken scene then
+//! fails the build with its `file:line:column` diagnostics. The repository's
+//! `crates/sdfc/examples/user-project` is such a crate, built and tested by sdfc's own tests.
+//!
+//! ```no_run
+//! // build.rs
+//! fn main() {
+//!     let out = std::env::var("OUT_DIR").unwrap();
+//!     println!("cargo::rerun-if-changed=scenes/ball.ron");
+//!     let wgsl = sdfc::Scene::load("scenes/ball.ron")
+//!         .and_then(|scene| scene.shader(&sdfc::Options::new(sdfc::Target::Wgsl)))
+//!         .unwrap_or_else(|e| panic!("\n{e}"));
+//!     std::fs::write(format!("{out}/ball.wgsl"), wgsl).unwrap();
+//! }
+//! ```
+//!
+//! and in the crate: `const BALL: &str = include_str!(concat!(env!("OUT_DIR"), "/ball.wgsl"));`.
+//!
 //! ## Reproducible output
 //!
 //! The generated text depends only on the scene text, the scene's file name and the options:
 //! never on the directory it was read from, the path it was given by, or the machine. That is
-//! what makes shaders safe to commit and snapshot-test (`sdfc snapshot`, or `insta` over
-//! [`Scene::shader`] in your own tests).
+//! what makes shaders safe to commit and snapshot-test: `sdfc snapshot DIR --out OUT
+//! --check` from the command line, or `insta::assert_snapshot!(scene.shader(&options)?)` in
+//! your own tests.
 //!
 //! ## Features
 //!
