@@ -80,10 +80,17 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             accel,
         } => {
             let accel = accel.resolve().map_err(Failure::Plain)?;
-            let targets: Vec<sdfc::Target> = if targets.is_empty() {
+            let mut chosen: Vec<sdfc::Target> = vec![];
+            for t in targets.into_iter().map(sdfc::Target::from) {
+                // `--targets wgsl,wgsl` asks for one file, not two reports of it.
+                if !chosen.contains(&t) {
+                    chosen.push(t);
+                }
+            }
+            let targets = if chosen.is_empty() {
                 sdfc::Target::ALL.to_vec()
             } else {
-                targets.into_iter().map(Into::into).collect()
+                chosen
             };
             crate::snapshot::run(&dir, &out, &targets, check, accel)
         }

@@ -144,11 +144,14 @@ pub fn run(
     if check {
         problems += extra;
         if problems == 0 && broken == 0 {
-            eprintln!("sdfc snapshot: {files} files up to date");
+            eprintln!("sdfc snapshot: {} up to date", count(files, "file"));
             return Ok(());
         }
     } else {
-        eprintln!("sdfc snapshot: {files} files, {written} written, {unchanged} unchanged");
+        eprintln!(
+            "sdfc snapshot: {}, {written} written, {unchanged} unchanged",
+            count(files, "file")
+        );
     }
     match (problems, broken) {
         (0, 0) => Ok(()),
@@ -166,6 +169,11 @@ pub fn run(
             }
         ))),
     }
+}
+
+/// `n` and `noun`, plural unless `n` is 1.
+fn count(n: usize, noun: &str) -> String {
+    format!("{n} {noun}{}", if n == 1 { "" } else { "s" })
 }
 
 /// Collects the files under `root/rel` whose names `keep` accepts, as paths relative to `root`,
