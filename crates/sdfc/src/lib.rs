@@ -97,6 +97,8 @@
 //! the compiler alone, without wgpu.
 
 #![deny(missing_docs)]
+// The guide's build.rs example shows the `fn main` a build script must have.
+#![allow(clippy::needless_doctest_main)]
 
 #[cfg(feature = "render")]
 mod drawing;
