@@ -172,32 +172,17 @@ impl<'a> Frame<'a> {
     /// Distance of a primitive.
     fn leaf(&self, node: &Node, p: Vec3) -> Option<f32> {
         Some(match *node {
-            Node::Sphere { r } => p.length() - self.e(r),
+            Node::Sphere { r } => sd_sphere(p, self.e(r)),
             Node::Box { h } => sd_box(p, self.v(h)),
-            Node::CheapBox { h } => {
-                let q = p.abs() - self.v(h);
-                q.x.max(q.y).max(q.z)
-            }
-            Node::RoundBox { h, r } => {
-                let r = self.e(r);
-                sd_box(p, self.v(h) - Vec3::splat(r)) - r
-            }
-            Node::Plane { n, d } => p.dot(self.v(n)) - self.e(d),
+            Node::CheapBox { h } => sd_cheap_box(p, self.v(h)),
+            Node::RoundBox { h, r } => sd_round_box(p, self.v(h), self.e(r)),
+            Node::Plane { n, d } => sd_plane(p, self.v(n), self.e(d)),
             Node::Torus { major, minor, axis } => {
-                let q = axis_frame(p, axis);
-                Vec2::new(q.xz().length() - self.e(major), q.y).length() - self.e(minor)
+                sd_torus(axis_frame(p, axis), self.e(major), self.e(minor))
             }
             Node::Cylinder { r, h, axis } => sd_cylinder(axis_frame(p, axis), self.e(r), self.e(h)),
-            Node::Capsule { r, h, axis } => {
-                let mut q = axis_frame(p, axis);
-                let h = self.e(h);
-                q.y -= q.y.clamp(-h, h);
-                q.length() - self.e(r)
-            }
-            Node::Ellipsoid { radii } => {
-                let r = self.v(radii);
-                ((p / r).length() - 1.0) * r.min_element()
-            }
+            Node::Capsule { r, h, axis } => sd_capsule(axis_frame(p, axis), self.e(r), self.e(h)),
+            Node::Ellipsoid { radii } => sd_ellipsoid(p, self.v(radii)),
             _ => return None,
         })
     }
@@ -219,11 +204,7 @@ impl<'a> Frame<'a> {
             Node::Repeat { period, child, .. } => {
                 let s = self.v(period);
                 let q = Vec3::from(std::array::from_fn::<f32, 3, _>(|i| {
-                    if s[i] > 0.0 {
-                        p[i] - s[i] * (p[i] / s[i]).round_ties_even()
-                    } else {
-                        p[i]
-                    }
+                    repeat_axis(p[i], s[i])
                 }));
                 (q, child)
             }
@@ -235,15 +216,7 @@ impl<'a> Frame<'a> {
             } => {
                 let s = self.v(period);
                 let q = Vec3::from(std::array::from_fn::<f32, 3, _>(|i| {
-                    let c = (count[i] as f32 - 1.0) * 0.5;
-                    if count[i] > 1 {
-                        let id = (p[i] / s[i] + c)
-                            .round_ties_even()
-                            .clamp(0.0, count[i] as f32 - 1.0);
-                        p[i] - s[i] * (id - c)
-                    } else {
-                        p[i]
-                    }
+                    repeat_limited_axis(p[i], s[i], count[i] as f32)
                 }));
                 (q, child)
             }
@@ -445,7 +418,7 @@ impl<'a> Frame<'a> {
                     let q = cells
                         .into_iter()
                         .map(|q| (self.distance_of(child, q), q))
-                        .fold((f32::INFINITY, p), |a, b| if b.0 < a.0 { b } else { a })
+                        .fold((f32::INFINITY, p), nearer)
                         .1;
                     return self.sample_of(child, q, world, material);
                 }
@@ -485,12 +458,7 @@ impl<'a> Frame<'a> {
                 )
             }
             Some(Texture::Checker { size, other }) => {
-                let c = (p / *size).floor();
-                if (c.x + c.y + c.z).rem_euclid(2.0) < 0.5 {
-                    Vec3::from(mat.color)
-                } else {
-                    Vec3::from(*other)
-                }
+                checker(p, *size, Vec3::from(mat.color), Vec3::from(*other))
             }
         };
         Surface {
@@ -579,10 +547,91 @@ pub fn bands(
     width: f32,
     line: Vec3,
 ) -> Vec3 {
-    let m = |x: f32, y: f32| x - y * (x / y).floor();
-    if m(d, every) < width {
+    if mod_f(d, every) < width {
         line
     } else {
-        from.lerp(to, m(d, period) / period)
+        from.lerp(to, mod_f(d, period) / period)
     }
+}
+
+// The primitives and folds below are the prelude's items of the same names, callable on
+// their own so that sdfc-render/tests/prelude_twins.rs can check each against the GPU.
+
+/// GLSL's `mod`: `x - y * floor(x / y)`.
+pub fn mod_f(x: f32, y: f32) -> f32 {
+    x - y * (x / y).floor()
+}
+
+/// The checker texture: `a` on cells of `size` whose integer coordinates sum to an even
+/// number, else `b`.
+pub fn checker(p: Vec3, size: f32, a: Vec3, b: Vec3) -> Vec3 {
+    let c = (p / size).floor();
+    if (c.x + c.y + c.z).rem_euclid(2.0) < 0.5 {
+        a
+    } else {
+        b
+    }
+}
+
+/// Of two (distance, point) pairs, the nearer (`a` on ties): the prelude's `nearer_point`.
+pub fn nearer<T>(a: (f32, T), b: (f32, T)) -> (f32, T) {
+    if b.0 < a.0 { b } else { a }
+}
+
+/// One coordinate folded into the cell of size `s` centred on 0 (`s <= 0`: unchanged).
+pub fn repeat_axis(x: f32, s: f32) -> f32 {
+    if s > 0.0 {
+        x - s * (x / s).round_ties_even()
+    } else {
+        x
+    }
+}
+
+/// One coordinate folded into the nearest of `n` cells of size `s` centred on 0.
+pub fn repeat_limited_axis(x: f32, s: f32, n: f32) -> f32 {
+    let c = (n - 1.0) * 0.5;
+    if n > 1.0 {
+        let id = (x / s + c).round_ties_even().clamp(0.0, n - 1.0);
+        x - s * (id - c)
+    } else {
+        x
+    }
+}
+
+/// The sphere of radius `r`.
+pub fn sd_sphere(p: Vec3, r: f32) -> f32 {
+    p.length() - r
+}
+
+/// The tick's non-linear box: a bound, not the distance, off the faces.
+pub fn sd_cheap_box(p: Vec3, h: Vec3) -> f32 {
+    let q = p.abs() - h;
+    q.x.max(q.y).max(q.z)
+}
+
+/// The box of half-extents `h` with edges rounded by `r`.
+pub fn sd_round_box(p: Vec3, h: Vec3, r: f32) -> f32 {
+    sd_box(p, h - Vec3::splat(r)) - r
+}
+
+/// The half-space below the plane `dot(p, n) = offset`.
+pub fn sd_plane(p: Vec3, n: Vec3, offset: f32) -> f32 {
+    p.dot(n) - offset
+}
+
+/// A torus around the y axis.
+pub fn sd_torus(q: Vec3, major: f32, minor: f32) -> f32 {
+    Vec2::new(q.xz().length() - major, q.y).length() - minor
+}
+
+/// The capsule of radius `r` around the y segment from `-h` to `h`.
+pub fn sd_capsule(p: Vec3, r: f32, h: f32) -> f32 {
+    let mut q = p;
+    q.y -= q.y.clamp(-h, h);
+    q.length() - r
+}
+
+/// A bound (exact only for spheres): `|p / r| - 1` scaled by the smallest radius.
+pub fn sd_ellipsoid(p: Vec3, r: Vec3) -> f32 {
+    ((p / r).length() - 1.0) * r.min_element()
 }

@@ -91,33 +91,23 @@ impl<'a> Renderer<'a> {
         let Some((lo, hi)) = self.span_box else {
             return (1.0, 0.0);
         };
-        let mut span = (0.0f32, self.program.settings.max_distance);
-        for i in 0..3 {
-            if rd[i].abs() < 1e-9 {
-                if ro[i] < lo[i] || ro[i] > hi[i] {
-                    return (1.0, 0.0);
-                }
-            } else {
-                let a = (lo[i] - ro[i]) / rd[i];
-                let b = (hi[i] - ro[i]) / rd[i];
-                span = (span.0.max(a.min(b)), span.1.min(a.max(b)));
-            }
-        }
-        span
+        box_span(
+            ro,
+            rd,
+            Vec3::from(lo),
+            Vec3::from(hi),
+            self.program.settings.max_distance,
+        )
     }
 
     /// The prelude's `scene_planes`: where the ray first meets a root plane (1e30: none).
     pub fn planes(&self, ro: Vec3, rd: Vec3) -> f32 {
         let mut t = 1e30f32;
         for &(n, d) in &self.program.planes {
-            let n = Vec3::from(n);
-            let height = ro.dot(n) - d;
-            if height <= 0.0 {
+            t = plane_hit(t, ro, rd, Vec3::from(n), d, self.program.settings.epsilon);
+            if t == 0.0 {
+                // Inside a plane's solid (or touching it): nothing is nearer.
                 return 0.0;
-            }
-            let along = rd.dot(n);
-            if along < 0.0 {
-                t = t.min((height - 0.5 * self.program.settings.epsilon).max(0.0) / -along);
             }
         }
         t
@@ -247,16 +237,6 @@ impl<'a> Renderer<'a> {
         }
     }
 
-    fn blinn_phong(n: Vec3, v: Vec3, l: Vec3, s: &Surface) -> Vec3 {
-        let diff = n.dot(l).max(0.0);
-        if diff <= 0.0 {
-            return Vec3::ZERO;
-        }
-        let h = (l + v).normalize();
-        let spec = n.dot(h).max(0.0).powf(s.shininess);
-        s.albedo * (s.diffuse * diff) + Vec3::splat(s.specular * spec)
-    }
-
     /// Diffuse and specular light from every light, with shadows, and the shadow rays'
     /// steps.
     pub fn lights(&self, p: Vec3, n: Vec3, v: Vec3, s: &Surface) -> (Vec3, u32) {
@@ -276,9 +256,8 @@ impl<'a> Renderer<'a> {
                 } => {
                     let to = Vec3::from(*position) - p;
                     let l = to / to.length();
-                    let x = (-l).dot(Vec3::from(*direction));
-                    let t = ((x - cos_outer) / (cos_inner - cos_outer)).clamp(0.0, 1.0);
-                    (l, to.length(), t * t * (3.0 - 2.0 * t))
+                    let cone = spot_cone(l, Vec3::from(*direction), *cos_outer, *cos_inner);
+                    (l, to.length(), cone)
                 }
                 LightKind::Directional { direction } => (
                     -Vec3::from(*direction),
@@ -286,7 +265,7 @@ impl<'a> Renderer<'a> {
                     1.0,
                 ),
             };
-            let mut term = Vec3::from(light.color) * Self::blinn_phong(n, v, l, s) * cone;
+            let mut term = Vec3::from(light.color) * blinn_phong(n, v, l, s) * cone;
             // The fast lights skip shadow rays towards lights the surface faces away from.
             let faces = !self.program.accel.shadow_exit || n.dot(l) > 0.0;
             if light.shadow != Shadow::None && faces {
@@ -339,4 +318,59 @@ impl<'a> Renderer<'a> {
         let col = (s.albedo * s.ambient + light).clamp(Vec3::ZERO, Vec3::ONE);
         ([col.x, col.y, col.z, 1.0], steps, shadow_steps)
     }
+}
+
+// The prelude items below are free functions, callable on their own so that
+// tests/prelude_twins.rs can check each against the GPU.
+
+/// The prelude's `box_span`: the part `(t_in, t_out)` of the ray `ro + t rd`,
+/// `0 <= t <= max_distance`, inside the box `lo..hi`; `t_in > t_out` when it misses.
+pub fn box_span(ro: Vec3, rd: Vec3, lo: Vec3, hi: Vec3, max_distance: f32) -> (f32, f32) {
+    let mut span = (0.0f32, max_distance);
+    for i in 0..3 {
+        if rd[i].abs() < 1e-9 {
+            if ro[i] < lo[i] || ro[i] > hi[i] {
+                return (1.0, 0.0);
+            }
+        } else {
+            let a = (lo[i] - ro[i]) / rd[i];
+            let b = (hi[i] - ro[i]) / rd[i];
+            span = (span.0.max(a.min(b)), span.1.min(a.max(b)));
+        }
+    }
+    span
+}
+
+/// The prelude's `plane_hit`: the nearer of `t` and where the ray comes within
+/// `epsilon / 2` of the solid below the plane `dot(p, n) = d` (0 when it starts inside).
+pub fn plane_hit(t: f32, ro: Vec3, rd: Vec3, n: Vec3, d: f32, epsilon: f32) -> f32 {
+    let height = ro.dot(n) - d;
+    if height <= 0.0 {
+        return 0.0;
+    }
+    let along = rd.dot(n);
+    if along < 0.0 {
+        return t.min((height - 0.5 * epsilon).max(0.0) / -along);
+    }
+    t
+}
+
+/// The prelude's `blinn_phong`: diffuse plus Blinn-Phong specular for unit normal `n`, view
+/// `v` and light direction `l`.
+pub fn blinn_phong(n: Vec3, v: Vec3, l: Vec3, s: &Surface) -> Vec3 {
+    let diff = n.dot(l).max(0.0);
+    if diff <= 0.0 {
+        return Vec3::ZERO;
+    }
+    let h = (l + v).normalize();
+    let spec = n.dot(h).max(0.0).powf(s.shininess);
+    s.albedo * (s.diffuse * diff) + Vec3::splat(s.specular * spec)
+}
+
+/// The prelude's `spot_cone`: 1 inside the cone, 0 outside, smooth across the soft edge
+/// (`smoothstep(cos_outer, cos_inner, dot(-to_light, direction))`).
+pub fn spot_cone(to_light: Vec3, direction: Vec3, cos_outer: f32, cos_inner: f32) -> f32 {
+    let x = (-to_light).dot(direction);
+    let t = ((x - cos_outer) / (cos_inner - cos_outer)).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
 }

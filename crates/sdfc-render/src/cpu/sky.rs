@@ -16,12 +16,9 @@ pub fn value_noise(p: Vec2) -> f32 {
     let f = p - i;
     let u = f * f * (Vec2::splat(3.0) - 2.0 * f);
     let (x, y) = (i.x as i32, i.y as i32);
-    let (a, b, c, d) = (
-        hash2(x, y),
-        hash2(x + 1, y),
-        hash2(x, y + 1),
-        hash2(x + 1, y + 1),
-    );
+    // Shader integers wrap; so must these (a debug build would panic at i32::MAX).
+    let (x1, y1) = (x.wrapping_add(1), y.wrapping_add(1));
+    let (a, b, c, d) = (hash2(x, y), hash2(x1, y), hash2(x, y1), hash2(x1, y1));
     let mix = |a: f32, b: f32, t: f32| a + (b - a) * t;
     mix(mix(a, b, u.x), mix(c, d, u.x), u.y)
 }

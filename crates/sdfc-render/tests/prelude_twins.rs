@@ -1,0 +1,958 @@
+//! The runtime prelude and its CPU twin agree item by item: each prelude function with a
+//! pure-math twin in Rust is run on a table of sample inputs on the GPU (a small WGSL compute
+//! shader around the item's text) and on the CPU, and the results must be equal within a
+//! float tolerance. Image comparisons (gpu_vs_cpu.rs) catch drift only where it shows in a
+//! picture; this catches it at the formula, with the inputs that tell.
+//!
+//! Adding a prelude item? Add its row to `twins()` below, or its name with the reason to
+//! `NOT_TWINNED`; `every_prelude_item_is_twinned_or_excused` fails until you do.
+
+use std::f32::consts::{FRAC_1_SQRT_2, FRAC_PI_2, FRAC_PI_4, PI};
+
+use glam::{Vec2, Vec3};
+use sdfc_codegen::prelude::{self, Item};
+use sdfc_codegen::print::Lang;
+use sdfc_ir::eval::{self, Surface};
+use sdfc_ir::lipschitz::{Stretch, corrected};
+use sdfc_render::{camera, cpu};
+
+/// Prelude items with no pure-math twin to compare here, and why. Each is still covered
+/// where noted.
+const NOT_TWINNED: &[(&str, &str)] = &[
+    ("Sample", "a struct, no formula"),
+    (
+        "sample_union",
+        "its twin is inline in Frame::sample_of over the node graph (gpu_vs_cpu.rs)",
+    ),
+    (
+        "sample_intersection",
+        "its twin is inline in Frame::sample_of over the node graph (gpu_vs_cpu.rs)",
+    ),
+    (
+        "sample_difference",
+        "its twin is inline in Frame::sample_of over the node graph (gpu_vs_cpu.rs)",
+    ),
+    (
+        "sample_smooth",
+        "smooth_min (twinned below) plus a mix; the mix is inline in Frame::sample_of",
+    ),
+    ("with_distance", "a field update, no formula"),
+    (
+        "empty_span",
+        "a constant (1, 0); Renderer::span returns it inline when there is no span box",
+    ),
+    // The items below call the generated sdf_scene, scene_span, scene_planes,
+    // scene_lights or scene_background, so they exist only inside a scene's shader; they
+    // are checked whole by gpu_vs_cpu.rs (images and step counts), shadows.rs and accel.rs.
+    (
+        "march",
+        "calls the generated scene (gpu_vs_cpu.rs, accel.rs)",
+    ),
+    ("scene_normal", "calls the generated scene (gpu_vs_cpu.rs)"),
+    (
+        "shadow_hard",
+        "calls the generated scene (shadows.rs, gpu_vs_cpu.rs)",
+    ),
+    (
+        "shadow_soft",
+        "calls the generated scene (shadows.rs, gpu_vs_cpu.rs)",
+    ),
+    (
+        "shadow_soft_improved",
+        "calls the generated scene (shadows.rs, gpu_vs_cpu.rs)",
+    ),
+    ("shade_pixel", "calls the generated scene (gpu_vs_cpu.rs)"),
+    ("pixel_steps", "calls the generated scene (gpu_vs_cpu.rs)"),
+];
+
+/// What the constants the prelude reads are set to in the test shader (and passed to the
+/// CPU twins that take them as arguments).
+const MAX_DISTANCE: f32 = 100.0;
+const HIT_EPSILON: f32 = 1e-3;
+
+/// How far the GPU may be from the CPU: `|gpu - cpu| <= abs + rel * |cpu|`.
+#[derive(Debug, Clone, Copy)]
+struct Tol {
+    abs: f32,
+    rel: f32,
+}
+
+/// Plain arithmetic, sqrt and division: WGSL allows a few ULP for division and sqrt.
+const FLOAT: Tol = Tol {
+    abs: 1e-5,
+    rel: 1e-4,
+};
+/// sin, cos, tan and pow: Vulkan allows about 2^-11 absolute for sin and cos (in [-pi, pi];
+/// nothing is promised beyond, so angles stay below 100), and pow is exp2(y * log2(x)) with a
+/// relative error that grows with y.
+const TRANSCENDENTAL: Tol = Tol {
+    abs: 5e-4,
+    rel: 1e-3,
+};
+
+/// One prelude item checked against its CPU twin.
+struct Twin {
+    /// The prelude item (its dependencies are pulled in the way codegen does).
+    item: &'static str,
+    /// A WGSL expression of type vec4<f32> calling the item on the case's inputs: `f(k)` is
+    /// input k as f32, `i(k)` its bits as i32, `v2(k)`/`v3(k)` the vectors from input k on;
+    /// `o1`..`o3` widen a result to vec4.
+    gpu: &'static str,
+    /// The CPU twin on the same inputs; its length is how many components are compared.
+    cpu: fn(&[f32]) -> Vec<f32>,
+    /// The sample inputs, all of one length. All finite and normal: WGSL lets implementations
+    /// assume no NaN or infinity, and GPUs may flush subnormals to zero.
+    cases: Vec<Vec<f32>>,
+    tol: Tol,
+}
+
+fn v2(a: &[f32], k: usize) -> Vec2 {
+    Vec2::new(a[k], a[k + 1])
+}
+
+fn v3(a: &[f32], k: usize) -> Vec3 {
+    Vec3::new(a[k], a[k + 1], a[k + 2])
+}
+
+/// An i32 input, carried bit for bit through the f32 table.
+fn int(i: i32) -> f32 {
+    f32::from_bits(i as u32)
+}
+
+fn bits(x: f32) -> i32 {
+    x.to_bits() as i32
+}
+
+/// The point/extent cases every box-like primitive is tried on: inside, on a face, an edge
+/// and a corner, outside each way, far away, and a degenerate zero extent.
+fn box_cases() -> Vec<Vec<f32>> {
+    let h = [1.0, 2.0, 0.5];
+    let points = [
+        [0.0, 0.0, 0.0],
+        [0.5, -1.0, 0.25],
+        [1.0, 0.0, 0.0],
+        [-1.0, 2.0, 0.0],
+        [1.0, 2.0, 0.5],
+        [-1.0, -2.0, -0.5],
+        [2.0, 3.0, 0.0],
+        [-3.0, 0.0, 4.0],
+        [2.0, -3.0, 1.5],
+        [1e4, -2e4, 3e4],
+    ];
+    let mut out: Vec<Vec<f32>> = points.iter().map(|p| [*p, h].concat()).collect();
+    out.push(vec![1.0, 1.0, 1.0, 0.0, 0.0, 0.0]);
+    out.push(vec![0.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    out
+}
+
+/// Points around a y-axis primitive of radius 1 and half-height 2: on the axis, the rim, the
+/// caps, beside, above, below and far.
+fn axial_points() -> Vec<[f32; 3]> {
+    vec![
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [0.0, 2.0, 0.0],
+        [0.0, -2.0, 0.0],
+        [1.0, 2.0, 0.0],
+        [0.6, 1.0, -0.8],
+        [3.0, 0.0, 4.0],
+        [0.0, 5.0, 0.0],
+        [2.0, -4.0, 2.0],
+        [-0.5, 0.5, 0.5],
+        [1e4, 1e4, -1e4],
+    ]
+}
+
+fn twins() -> Vec<Twin> {
+    let rounding: Vec<Vec<f32>> = box_cases()
+        .into_iter()
+        .flat_map(|c| [0.0, 0.25, 0.5].map(|r| [c.clone(), vec![r]].concat()))
+        .collect();
+    vec![
+        Twin {
+            item: "sd_sphere",
+            gpu: "o1(sd_sphere(v3(0), f(3)))",
+            cpu: |a| vec![eval::sd_sphere(v3(a, 0), a[3])],
+            cases: vec![
+                vec![0.0, 0.0, 0.0, 1.0],
+                vec![1.0, 0.0, 0.0, 1.0],
+                vec![3.0, 4.0, 0.0, 1.0],
+                vec![-2.0, -2.0, -1.0, 0.5],
+                vec![0.0, 0.0, 0.0, 0.0],
+                vec![1e4, -1e4, 1e4, 1.0],
+            ],
+            tol: FLOAT,
+        },
+        Twin {
+            item: "sd_box",
+            gpu: "o1(sd_box(v3(0), v3(3)))",
+            cpu: |a| vec![eval::sd_box(v3(a, 0), v3(a, 3))],
+            cases: box_cases(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "sd_cheap_box",
+            gpu: "o1(sd_cheap_box(v3(0), v3(3)))",
+            cpu: |a| vec![eval::sd_cheap_box(v3(a, 0), v3(a, 3))],
+            cases: box_cases(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "sd_round_box",
+            gpu: "o1(sd_round_box(v3(0), v3(3), f(6)))",
+            cpu: |a| vec![eval::sd_round_box(v3(a, 0), v3(a, 3), a[6])],
+            cases: rounding,
+            tol: FLOAT,
+        },
+        Twin {
+            item: "sd_plane",
+            gpu: "o1(sd_plane(v3(0), v3(3), f(6)))",
+            cpu: |a| vec![eval::sd_plane(v3(a, 0), v3(a, 3), a[6])],
+            cases: vec![
+                vec![0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0],
+                vec![1.0, 2.0, 3.0, 0.0, 1.0, 0.0, 2.0],
+                vec![1.0, -2.0, 3.0, 0.0, 1.0, 0.0, -2.0],
+                vec![1.0, 1.0, 1.0, 0.6, 0.0, -0.8, 0.5],
+                vec![-5e3, 2.0, 7e3, 0.6, 0.0, 0.8, -1.0],
+            ],
+            tol: FLOAT,
+        },
+        Twin {
+            item: "sd_torus",
+            gpu: "o1(sd_torus(v3(0), f(3), f(4)))",
+            cpu: |a| vec![eval::sd_torus(v3(a, 0), a[3], a[4])],
+            cases: [axial_points(), vec![[2.0, 0.0, 0.0], [0.0, 0.5, 2.0]]]
+                .concat()
+                .into_iter()
+                .map(|p| [p.to_vec(), vec![2.0, 0.5]].concat())
+                .collect(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "sd_cylinder",
+            gpu: "o1(sd_cylinder(v3(0), f(3), f(4)))",
+            cpu: |a| vec![eval::sd_cylinder(v3(a, 0), a[3], a[4])],
+            cases: axial_points()
+                .into_iter()
+                .map(|p| [p.to_vec(), vec![1.0, 2.0]].concat())
+                .collect(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "sd_capsule",
+            gpu: "o1(sd_capsule(v3(0), f(3), f(4)))",
+            cpu: |a| vec![eval::sd_capsule(v3(a, 0), a[3], a[4])],
+            cases: axial_points()
+                .into_iter()
+                .flat_map(|p| [2.0, 0.0].map(|h| [p.to_vec(), vec![1.0, h]].concat()))
+                .collect(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "sd_ellipsoid",
+            gpu: "o1(sd_ellipsoid(v3(0), v3(3)))",
+            cpu: |a| vec![eval::sd_ellipsoid(v3(a, 0), v3(a, 3))],
+            cases: box_cases()
+                .into_iter()
+                .filter(|c| c[3] > 0.0)
+                .chain([vec![1.0, 0.0, 0.0, 1.0, 1.0, 1.0]])
+                .collect(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "smooth_min",
+            gpu: "o2(smooth_min(f(0), f(1), f(2)))",
+            cpu: |a| {
+                let (d, h) = eval::smooth_union(a[0], a[1], a[2]);
+                vec![d, h]
+            },
+            cases: vec![
+                // k <= 0: the plain minimum, b on ties.
+                vec![1.0, 2.0, 0.0],
+                vec![2.0, 1.0, 0.0],
+                vec![1.0, 1.0, 0.0],
+                vec![1.0, 2.0, -0.5],
+                // Within the blend, at its edges (h = 0 and 1) and beyond.
+                vec![1.0, 1.0, 0.5],
+                vec![1.0, 1.2, 0.5],
+                vec![-0.3, 0.1, 0.5],
+                vec![1.0, 1.5, 0.5],
+                vec![1.5, 1.0, 0.5],
+                vec![1.0, 3.0, 0.5],
+                vec![-2.0, 5.0, 0.1],
+                vec![1e4, 1e4 + 0.5, 1.0],
+                vec![1.0, 2.0, 1e-30],
+                vec![1.0, 1.0, 1e-30],
+            ],
+            tol: FLOAT,
+        },
+        Twin {
+            item: "mod_f",
+            gpu: "o1(mod_f(f(0), f(1)))",
+            cpu: |a| vec![eval::mod_f(a[0], a[1])],
+            cases: vec![
+                vec![5.5, 2.0],
+                vec![-5.5, 2.0],
+                vec![4.0, 2.0],
+                vec![-4.0, 2.0],
+                vec![0.0, 3.0],
+                vec![7.0, -3.0],
+                vec![-7.0, -3.0],
+                vec![0.25, 0.1],
+                vec![1e7, 3.0],
+                vec![1e9 + 64.0, 7.0],
+                vec![-0.0, 2.0],
+            ],
+            tol: FLOAT,
+        },
+        Twin {
+            item: "repeat_axis",
+            gpu: "o1(repeat_axis(f(0), f(1)))",
+            cpu: |a| vec![eval::repeat_axis(a[0], a[1])],
+            cases: vec![
+                // x / s exactly half-way: round() is round-half-to-even in WGSL and GLSL's
+                // roundEven, round_ties_even on the CPU.
+                vec![1.0, 2.0],
+                vec![3.0, 2.0],
+                vec![5.0, 2.0],
+                vec![-1.0, 2.0],
+                vec![-3.0, 2.0],
+                vec![0.0, 2.0],
+                vec![0.3, 1.0],
+                vec![-2.7, 1.5],
+                vec![1e5 + 0.25, 1.0],
+                // s <= 0: unchanged.
+                vec![3.7, 0.0],
+                vec![-3.7, -2.0],
+            ],
+            tol: FLOAT,
+        },
+        Twin {
+            item: "repeat_limited_axis",
+            gpu: "o1(repeat_limited_axis(f(0), f(1), f(2)))",
+            cpu: |a| vec![eval::repeat_limited_axis(a[0], a[1], a[2])],
+            cases: vec![
+                vec![0.7, 2.0, 1.0],
+                vec![1.0, 2.0, 3.0],
+                vec![-1.0, 2.0, 3.0],
+                vec![3.0, 2.0, 3.0],
+                vec![0.0, 2.0, 4.0],
+                vec![0.0, 2.0, 2.0],
+                vec![2.0, 2.0, 2.0],
+                vec![0.4, 1.0, 5.0],
+                vec![100.0, 2.0, 3.0],
+                vec![-100.0, 2.0, 4.0],
+            ],
+            tol: FLOAT,
+        },
+        Twin {
+            item: "repeat_near",
+            gpu: "o1(repeat_near(f(0), f(1)))",
+            cpu: |a| vec![eval::repeat_near(a[0], a[1])],
+            cases: vec![
+                vec![0.0, 2.0],
+                vec![0.3, 1.0],
+                vec![-0.3, 1.0],
+                vec![1.0, 2.0],
+                vec![-1.0, 2.0],
+                vec![1e3, 3e3],
+            ],
+            tol: FLOAT,
+        },
+        Twin {
+            item: "repeat_limited_near",
+            gpu: "o1(repeat_limited_near(f(0), f(1), f(2)))",
+            cpu: |a| vec![eval::repeat_limited_near(a[0], a[1], a[2])],
+            cases: vec![
+                vec![0.0, 2.0, 3.0],
+                vec![0.3, 2.0, 3.0],
+                vec![-0.3, 2.0, 3.0],
+                vec![1.0, 2.0, 3.0],
+                vec![-1.0, 2.0, 3.0],
+                vec![2.5, 2.0, 3.0],
+                vec![0.0, 2.0, 4.0],
+                vec![0.0, 2.0, 2.0],
+                vec![0.5, 1.0, 1.0],
+                vec![100.0, 2.0, 3.0],
+                vec![-100.0, 2.0, 4.0],
+            ],
+            tol: FLOAT,
+        },
+        Twin {
+            item: "nearer_point",
+            gpu: "o3(nearer_point(v3(0), f(3), v3(4), f(7)))",
+            cpu: |a| {
+                eval::nearer((a[3], v3(a, 0)), (a[7], v3(a, 4)))
+                    .1
+                    .to_array()
+                    .to_vec()
+            },
+            cases: vec![
+                vec![1.0, 2.0, 3.0, 0.5, 4.0, 5.0, 6.0, 0.7],
+                vec![1.0, 2.0, 3.0, 0.9, 4.0, 5.0, 6.0, 0.7],
+                // Ties keep a.
+                vec![1.0, 2.0, 3.0, 0.5, 4.0, 5.0, 6.0, 0.5],
+                vec![1.0, 2.0, 3.0, -1.0, 4.0, 5.0, 6.0, -2.0],
+                // Not a case: a NaN distance. The GPU (select(b, a, da <= db)) then takes
+                // b, the CPU (b if db < da) keeps a; WGSL lets implementations assume no NaN,
+                // so the shader's answer is not defined there.
+            ],
+            tol: FLOAT,
+        },
+        Twin {
+            item: "rotate_2d",
+            gpu: "o2(rotate_2d(v2(0), f(2)))",
+            cpu: |a| {
+                let q = eval::rotate_across(Vec3::new(a[0], a[1], 0.0), 2, a[2]);
+                vec![q.x, q.y]
+            },
+            cases: [0.0, FRAC_PI_4, FRAC_PI_2, PI, -FRAC_PI_4, 2.5, -3.0, 100.0]
+                .into_iter()
+                .flat_map(|t| [vec![1.0, 0.0, t], vec![0.3, -2.0, t]])
+                .collect(),
+            tol: TRANSCENDENTAL,
+        },
+        Twin {
+            item: "shear_norm",
+            gpu: "o2(shear_norm(f(0), f(1), f(2), f(3), f(4), f(5)))",
+            cpu: |a| {
+                let st = Stretch {
+                    d0: a[1],
+                    d1: a[2],
+                    alpha: a[3],
+                    beta: a[4],
+                    rho: a[5],
+                };
+                let (g, dg) = st.at(a[0]);
+                vec![g, dg]
+            },
+            cases: vec![
+                // The identity, with nothing growing: G = 1, G' = 0 (big^2 - 4d^2 = 0, the
+                // clamped square root).
+                vec![0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+                vec![0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                vec![0.0, 1.0, 0.5, 0.0, 0.0, 0.0],
+                // A twist (d = 1, a = rate * rho), a curved twist, a taper and a bend.
+                vec![0.0, 1.0, 0.0, 3.0, 0.0, 1.0],
+                vec![0.5, 1.0, 0.0, 1.0, 0.4, 2.0],
+                vec![0.5, 0.8, 0.2, 0.2, 0.0, 2.0],
+                vec![1.0, 1.5, 0.5, 0.0, 0.0, 0.0],
+                vec![10.0, 2.0, 0.1, 0.5, 0.1, 3.0],
+            ],
+            tol: FLOAT,
+        },
+        Twin {
+            item: "warp_bound",
+            gpu: "o1(warp_bound(f(0), f(1), f(2), f(3), f(4), f(5), f(6)))",
+            cpu: |a| {
+                let st = Stretch {
+                    d0: a[2],
+                    d1: a[3],
+                    alpha: a[4],
+                    beta: a[5],
+                    rho: a[6],
+                };
+                vec![corrected(a[0], a[1], &st)]
+            },
+            // corrected() returns an infinite d unchanged where the shader would divide;
+            // the shaders never see one, so it is not a case.
+            cases: [0.0, 0.5, -0.5, 3.0, -50.0]
+                .into_iter()
+                .flat_map(|d| {
+                    [
+                        vec![d, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+                        vec![d, 1.0, 1.0, 0.0, 3.0, 0.0, 1.0],
+                        vec![d, 1.5, 1.0, 0.0, 1.0, 0.4, 2.0],
+                        vec![d, 1.0, 0.8, 0.2, 0.2, 0.0, 2.0],
+                        vec![d, 1.0, 1.5, 0.5, 0.0, 0.0, 0.0],
+                    ]
+                })
+                .collect(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "distance_bands",
+            gpu: "o3(distance_bands(f(0), v3(1), v3(4), f(7), f(8), f(9), v3(10)))",
+            cpu: |a| {
+                eval::bands(a[0], v3(a, 1), v3(a, 4), a[7], a[8], a[9], v3(a, 10))
+                    .to_array()
+                    .to_vec()
+            },
+            cases: [
+                0.0,
+                0.05,
+                0.1,
+                0.3,
+                0.5,
+                0.99,
+                1.0,
+                -0.2,
+                -1.0,
+                7.25,
+                1e3 + 0.3,
+            ]
+            .into_iter()
+            .map(|d| {
+                vec![
+                    d, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.5, 1.0, 0.1, 0.0, 0.0, 0.0,
+                ]
+            })
+            .collect(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "checker",
+            gpu: "o3(checker(v3(0), f(3), v3(4), v3(7)))",
+            cpu: |a| {
+                eval::checker(v3(a, 0), a[3], v3(a, 4), v3(a, 7))
+                    .to_array()
+                    .to_vec()
+            },
+            cases: [
+                [0.5, 0.5, 0.5],
+                [1.0, 0.0, 0.0],
+                [1.5, 1.5, 0.0],
+                [-0.5, 0.0, 0.0],
+                [-0.5, -0.5, 0.0],
+                [-1.0, -1.0, -1.0],
+                [2.0, 3.0, 4.0],
+                [1e4 + 0.5, -3.5, 0.25],
+            ]
+            .into_iter()
+            .flat_map(|p| {
+                [1.0, 0.5].map(|s| [p.to_vec(), vec![s, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0]].concat())
+            })
+            .collect(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "hash2",
+            gpu: "o1(hash2(i(0), i(1)))",
+            cpu: |a| vec![cpu::sky::hash2(bits(a[0]), bits(a[1]))],
+            cases: [
+                (0, 0),
+                (1, 0),
+                (0, 1),
+                (-1, -1),
+                (12345, -98765),
+                (i32::MAX, i32::MIN),
+                (i32::MIN, 7),
+            ]
+            .into_iter()
+            .map(|(x, y)| vec![int(x), int(y)])
+            .collect(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "value_noise",
+            gpu: "o1(value_noise(v2(0)))",
+            cpu: |a| vec![cpu::sky::value_noise(v2(a, 0))],
+            cases: vec![
+                vec![0.0, 0.0],
+                vec![1.0, 2.0],
+                vec![0.5, 0.5],
+                vec![-0.5, 0.25],
+                vec![-3.0, -7.0],
+                vec![17.3, 9.9],
+                vec![1e3 + 0.3, -2e3 + 0.7],
+                // The largest f32 below 2^31. Beyond it the lattice index leaves i32: the CPU
+                // saturates at i32::MAX, the GPU's conversion gives other corners (1e10 and
+                // 3e9 disagree on lavapipe); the sky's coordinates stay below about 100.
+                vec![2147483520.0, 0.5],
+            ],
+            tol: FLOAT,
+        },
+        Twin {
+            item: "sky",
+            gpu: "o3(sky(v3(0)))",
+            cpu: |a| cpu::sky::sky(v3(a, 0)).to_array().to_vec(),
+            cases: [
+                [0.0, 1.0, 0.0],
+                [1.0, 0.0, 0.0],
+                [0.0, -1.0, 0.0],
+                [0.6, -0.1, 0.8],
+                [0.3, 0.2, -0.9],
+                [0.7, 0.5, 0.5],
+                [-0.2, 0.05, 0.95],
+                [0.999, 1e-3, 0.0],
+            ]
+            .into_iter()
+            .map(|d| Vec3::from(d).normalize().to_array().to_vec())
+            .collect(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "box_span",
+            gpu: "o2(box_span(v3(0), v3(3), v3(6), v3(9)))",
+            cpu: |a| {
+                let (t0, t1) = cpu::box_span(v3(a, 0), v3(a, 3), v3(a, 6), v3(a, 9), MAX_DISTANCE);
+                vec![t0, t1]
+            },
+            cases: [
+                // Straight through, from inside, away from it, missing it, along a face,
+                // through an edge, with axis-parallel directions inside and outside a slab.
+                ([0.0, 0.0, -5.0], [0.0, 0.0, 1.0]),
+                ([0.2, 0.3, 0.0], [0.6, 0.0, 0.8]),
+                ([0.0, 0.0, -5.0], [0.0, 0.0, -1.0]),
+                ([3.0, 0.0, -5.0], [0.0, 0.0, 1.0]),
+                ([1.0, 0.0, -5.0], [0.0, 0.0, 1.0]),
+                ([-3.0, -3.0, 0.0], [FRAC_1_SQRT_2, FRAC_1_SQRT_2, 0.0]),
+                ([-5.0, 0.5, 0.5], [1.0, 0.0, 0.0]),
+                ([-5.0, 0.5, 0.5], [0.6, 0.8, 0.0]),
+                ([-500.0, 0.0, 0.0], [1.0, 0.0, 0.0]),
+            ]
+            .into_iter()
+            .map(|(ro, rd)| [ro, rd, [-1.0, -1.0, -1.0], [1.0, 1.0, 1.0]].concat())
+            .collect(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "plane_hit",
+            gpu: "o1(plane_hit(f(0), v3(1), v3(4), v3(7), f(10)))",
+            cpu: |a| {
+                vec![cpu::plane_hit(
+                    a[0],
+                    v3(a, 1),
+                    v3(a, 4),
+                    v3(a, 7),
+                    a[10],
+                    HIT_EPSILON,
+                )]
+            },
+            cases: [
+                // Above, heading down (straight and slanted), away, along; below, on it, and
+                // within HIT_EPSILON / 2 of it; a nearer t already found.
+                (1e30, [0.0, 2.0, 0.0], [0.0, -1.0, 0.0]),
+                (1e30, [0.0, 2.0, 0.0], [0.6, -0.8, 0.0]),
+                (1e30, [0.0, 2.0, 0.0], [0.0, 1.0, 0.0]),
+                (1e30, [0.0, 2.0, 0.0], [1.0, 0.0, 0.0]),
+                (1e30, [0.0, -2.0, 0.0], [0.0, -1.0, 0.0]),
+                (1e30, [0.0, 0.0, 0.0], [0.0, -1.0, 0.0]),
+                (1e30, [0.0, 2e-4, 0.0], [0.0, -1.0, 0.0]),
+                (1.0, [0.0, 2.0, 0.0], [0.0, -1.0, 0.0]),
+            ]
+            .into_iter()
+            .map(|(t, ro, rd)| {
+                [vec![t], ro.to_vec(), rd.to_vec(), vec![0.0, 1.0, 0.0, 0.0]].concat()
+            })
+            .chain([vec![
+                1e30, 5.0, 1.0, 1.0, -1.0, 0.0, 0.0, 0.6, 0.0, 0.8, -1.0,
+            ]])
+            .collect(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "camera_ray",
+            gpu: "o3(camera_ray(v2(0), v2(2), v3(4), v3(7), f(10)))",
+            cpu: |a| {
+                camera::ray(v2(a, 0), v2(a, 2), v3(a, 4), v3(a, 7), a[10])
+                    .to_array()
+                    .to_vec()
+            },
+            cases: [
+                // The centre, the corners and an edge of a 4:3 image, from the side, and
+                // looking straight down and up (the fallback right axis), at a wide angle.
+                ([320.0, 240.0], [0.0, 1.0, 5.0], [0.0, 0.0, 0.0], 0.8),
+                ([0.5, 0.5], [0.0, 1.0, 5.0], [0.0, 0.0, 0.0], 0.8),
+                ([639.5, 479.5], [0.0, 1.0, 5.0], [0.0, 0.0, 0.0], 0.8),
+                ([0.5, 240.0], [-4.0, 2.0, 3.0], [1.0, 0.5, -1.0], 1.2),
+                ([100.0, 50.0], [0.0, 5.0, 0.0], [0.0, 0.0, 0.0], 0.8),
+                ([100.0, 50.0], [0.0, -5.0, 0.0], [0.0, 0.0, 0.0], 0.8),
+                ([10.0, 470.0], [1e3, 1e3, 1e3], [0.0, 0.0, 0.0], 2.5),
+            ]
+            .into_iter()
+            .map(|(frag, eye, at, fov)| [&frag[..], &[640.0, 480.0], &eye, &at, &[fov]].concat())
+            .collect(),
+            tol: TRANSCENDENTAL,
+        },
+        Twin {
+            item: "blinn_phong",
+            gpu: "o3(blinn_phong(v3(0), v3(3), v3(6), \
+                  Sample(0.0, v3(9), 0.0, f(12), f(13), f(14))))",
+            cpu: |a| {
+                let s = Surface {
+                    albedo: v3(a, 9),
+                    ambient: 0.0,
+                    diffuse: a[12],
+                    specular: a[13],
+                    shininess: a[14],
+                };
+                cpu::blinn_phong(v3(a, 0), v3(a, 3), v3(a, 6), &s)
+                    .to_array()
+                    .to_vec()
+            },
+            cases: [
+                // Head-on, slanted, grazing, from behind (no light), and with the half
+                // vector at right angles to n (pow(0, shininess)). Shininess is positive
+                // (check.rs): pow(0, 0) is 1 on the CPU, undefined in WGSL (0 on lavapipe).
+                ([0.0, 1.0, 0.0], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]),
+                ([0.0, 1.0, 0.0], [0.6, 0.8, 0.0], [-0.6, 0.8, 0.0]),
+                ([0.0, 1.0, 0.0], [0.0, 0.6, 0.8], [0.8, 0.6, 0.0]),
+                ([0.0, 1.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1e-3, 0.0]),
+                ([0.0, 1.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0]),
+                ([0.0, 1.0, 0.0], [0.6, -0.8, 0.0], [0.6, 0.8, 0.0]),
+            ]
+            .into_iter()
+            .flat_map(|(n, v, l)| {
+                [1.0, 32.0, 200.0]
+                    .map(|shine| [n, v, l, [0.8, 0.5, 0.2], [0.7, 0.3, shine]].concat())
+            })
+            .collect(),
+            tol: TRANSCENDENTAL,
+        },
+        Twin {
+            item: "spot_cone",
+            gpu: "o1(spot_cone(v3(0), v3(3), f(6), f(7)))",
+            cpu: |a| vec![cpu::spot_cone(v3(a, 0), v3(a, 3), a[6], a[7])],
+            cases: [
+                // On the axis, off it, outside, exactly on the outer and inner edges, in
+                // the soft edge, and behind the light. Not a case: softness 0, which
+                // check.rs allows, makes cos_outer == cos_inner and smoothstep divide by zero;
+                // exactly on the edge the CPU gives NaN and lavapipe 0, and off it both give
+                // 0 or 1 only through infinities, which WGSL lets implementations assume away.
+                [0.0, 1.0, 0.0],
+                [0.1, 0.995, 0.0],
+                [0.6, 0.8, 0.0],
+                [0.8, 0.6, 0.0],
+                [0.5, 0.866_025_4, 0.0],
+                [0.0, -1.0, 0.0],
+            ]
+            .into_iter()
+            .flat_map(|l| {
+                [(0.6, 0.8), (0.8, 0.95), (0.5, 0.866_025_4)]
+                    .map(|(o, i)| [l.to_vec(), vec![0.0, -1.0, 0.0, o, i]].concat())
+            })
+            .collect(),
+            tol: FLOAT,
+        },
+    ]
+}
+
+/// The GPU; missing one fails the test unless SDFC_ALLOW_NO_GPU=1 (never honoured under CI).
+fn gpu() -> Option<(wgpu::Device, wgpu::Queue)> {
+    let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
+        backends: wgpu::Backends::from_env().unwrap_or(wgpu::Backends::PRIMARY),
+        ..wgpu::InstanceDescriptor::new_without_display_handle()
+    });
+    let opened = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+        power_preference: wgpu::PowerPreference::HighPerformance,
+        force_fallback_adapter: false,
+        compatible_surface: None,
+        ..Default::default()
+    }))
+    .map_err(|e| e.to_string())
+    .and_then(|adapter| {
+        pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor::default()))
+            .map_err(|e| e.to_string())
+    });
+    match opened {
+        Ok(g) => Some(g),
+        Err(e) => {
+            let allowed = std::env::var("SDFC_ALLOW_NO_GPU").is_ok_and(|v| v == "1")
+                && std::env::var_os("CI").is_none();
+            assert!(
+                allowed,
+                "{e}: GPU tests need an adapter (install mesa-vulkan-drivers for lavapipe)"
+            );
+            eprintln!("skipping the prelude twin checks: {e}");
+            None
+        }
+    }
+}
+
+/// The compute shader that evaluates `twin.gpu` once per case: the inputs as raw 32-bit words
+/// (so integer inputs keep their bits), one vec4 out per case.
+fn shader(twin: &Twin, arity: usize, n: usize) -> String {
+    // The item and what it uses, in prelude order, as codegen picks them; untagged only,
+    // since every twinned item has one form.
+    let items: Vec<&Item> = prelude::needed(Lang::Wgsl, twin.gpu, &[]);
+    assert!(
+        items.iter().any(|i| i.name == twin.item),
+        "{}: its expression `{}` does not call it",
+        twin.item,
+        twin.gpu
+    );
+    let prelude: String = items.iter().map(|i| i.text.as_str()).collect();
+    format!(
+        "const MAX_DISTANCE: f32 = {MAX_DISTANCE:?};
+const HIT_EPSILON: f32 = {HIT_EPSILON:?};
+@group(0) @binding(0) var<storage, read> twin_in: array<u32>;
+@group(0) @binding(1) var<storage, read_write> twin_out: array<vec4<f32>>;
+var<private> twin_base: u32;
+fn f(k: u32) -> f32 {{ return bitcast<f32>(twin_in[twin_base + k]); }}
+fn i(k: u32) -> i32 {{ return bitcast<i32>(twin_in[twin_base + k]); }}
+fn v2(k: u32) -> vec2<f32> {{ return vec2<f32>(f(k), f(k + 1u)); }}
+fn v3(k: u32) -> vec3<f32> {{ return vec3<f32>(f(k), f(k + 1u), f(k + 2u)); }}
+fn o1(x: f32) -> vec4<f32> {{ return vec4<f32>(x, 0.0, 0.0, 0.0); }}
+fn o2(x: vec2<f32>) -> vec4<f32> {{ return vec4<f32>(x, 0.0, 0.0); }}
+fn o3(x: vec3<f32>) -> vec4<f32> {{ return vec4<f32>(x, 0.0); }}
+
+{prelude}
+@compute @workgroup_size(64)
+fn main(@builtin(global_invocation_id) id: vec3<u32>) {{
+    if (id.x >= {n}u) {{
+        return;
+    }}
+    twin_base = id.x * {arity}u;
+    twin_out[id.x] = {expr};
+}}
+",
+        expr = twin.gpu
+    )
+}
+
+/// `twin.gpu` on every case, on the GPU.
+fn run_on_gpu(device: &wgpu::Device, queue: &wgpu::Queue, twin: &Twin) -> Vec<[f32; 4]> {
+    let arity = twin.cases[0].len();
+    assert!(
+        twin.cases.iter().all(|c| c.len() == arity),
+        "{}: cases of different lengths",
+        twin.item
+    );
+    let n = twin.cases.len();
+    let source = shader(twin, arity, n);
+    if let Err(e) = sdfc_codegen::validate::wgsl_at(&source, twin.item) {
+        panic!(
+            "{}: the twin shader is invalid:\n{}\n{source}",
+            twin.item, e.details
+        );
+    }
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some(twin.item),
+        source: wgpu::ShaderSource::Wgsl(source.into()),
+    });
+    let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        label: Some(twin.item),
+        layout: None,
+        module: &module,
+        entry_point: Some("main"),
+        compilation_options: Default::default(),
+        cache: None,
+    });
+    let words: Vec<u32> = twin.cases.iter().flatten().map(|x| x.to_bits()).collect();
+    let input = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("twin inputs"),
+        size: (words.len() * 4) as u64,
+        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    queue.write_buffer(&input, 0, bytemuck::cast_slice(&words));
+    let out_size = (n * 16) as u64;
+    let output = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("twin outputs"),
+        size: out_size,
+        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+        mapped_at_creation: false,
+    });
+    let readback = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("twin readback"),
+        size: out_size,
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some(twin.item),
+        layout: &pipeline.get_bind_group_layout(0),
+        entries: &[
+            wgpu::BindGroupEntry {
+                binding: 0,
+                resource: input.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 1,
+                resource: output.as_entire_binding(),
+            },
+        ],
+    });
+    let mut enc = device.create_command_encoder(&Default::default());
+    {
+        let mut pass = enc.begin_compute_pass(&Default::default());
+        pass.set_pipeline(&pipeline);
+        pass.set_bind_group(0, &bind, &[]);
+        pass.dispatch_workgroups(n.div_ceil(64) as u32, 1, 1);
+    }
+    enc.copy_buffer_to_buffer(&output, 0, &readback, 0, out_size);
+    queue.submit([enc.finish()]);
+    let (tx, rx) = std::sync::mpsc::channel();
+    readback.slice(..).map_async(wgpu::MapMode::Read, move |r| {
+        let _ = tx.send(r);
+    });
+    device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .expect("poll");
+    rx.recv().unwrap().expect("map the readback");
+    let bytes = readback.slice(..).get_mapped_range().unwrap().to_vec();
+    bytemuck::cast_slice::<u8, [f32; 4]>(&bytes).to_vec()
+}
+
+/// Whether `gpu` and `cpu` agree within `tol` (NaN agrees with NaN, infinities by sign).
+fn agree(gpu: f32, cpu: f32, tol: Tol) -> bool {
+    if gpu.is_nan() || cpu.is_nan() {
+        return gpu.is_nan() && cpu.is_nan();
+    }
+    if gpu.is_infinite() || cpu.is_infinite() {
+        return gpu == cpu;
+    }
+    (gpu - cpu).abs() <= tol.abs + tol.rel * cpu.abs()
+}
+
+#[test]
+fn every_twinned_prelude_item_agrees_with_its_cpu_twin_on_the_gpu() {
+    let Some((device, queue)) = gpu() else { return };
+    let mut failures = vec![];
+    for twin in twins() {
+        let gpu = run_on_gpu(&device, &queue, &twin);
+        for (case, got) in twin.cases.iter().zip(&gpu) {
+            let want = (twin.cpu)(case);
+            let got = &got[..want.len()];
+            if !got.iter().zip(&want).all(|(&g, &c)| agree(g, c, twin.tol)) {
+                failures.push(format!(
+                    "{}({case:?}): GPU {got:?}, CPU {want:?} (tolerance {:?})",
+                    twin.item, twin.tol
+                ));
+            }
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "prelude items disagree with their CPU twins:\n{}",
+        failures.join("\n")
+    );
+}
+
+#[test]
+fn every_prelude_item_is_twinned_or_excused() {
+    let twinned: Vec<&str> = twins().iter().map(|t| t.item).collect();
+    let excused: Vec<&str> = NOT_TWINNED.iter().map(|(n, _)| *n).collect();
+    let mut names: Vec<&str> = prelude::items(Lang::Wgsl)
+        .iter()
+        .map(|i| i.name.as_str())
+        .collect();
+    names.dedup();
+    for name in &names {
+        assert!(
+            twinned.contains(name) || excused.contains(name),
+            "prelude item `{name}` has no twin check: add a row for it to twins() in \
+             crates/sdfc-render/tests/prelude_twins.rs (its CPU twin on a table of inputs), \
+             or add it to NOT_TWINNED with the reason"
+        );
+    }
+    for name in twinned.iter().chain(&excused) {
+        assert!(
+            names.contains(name),
+            "`{name}` is listed in prelude_twins.rs but is no prelude item"
+        );
+        assert!(
+            !(twinned.contains(name) && excused.contains(name)),
+            "`{name}` is both twinned and excused"
+        );
+    }
+    // Twinned items must have one form: the shader takes untagged items only.
+    for item in prelude::items(Lang::Wgsl) {
+        assert!(
+            item.tag.is_empty() || !twinned.contains(&item.name.as_str()),
+            "`{}` has variants; twin each through its tag",
+            item.name
+        );
+    }
+}
