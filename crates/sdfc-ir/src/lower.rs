@@ -868,7 +868,12 @@ impl Lowerer<'_> {
                 shadow,
             } => {
                 let outer = self.constant(angle, "angle")?;
-                let soft = self.constant(softness, "softness")?.min(outer);
+                // smoothstep is undefined on GPUs when its edges meet: a softness of 0 is a
+                // hard edge 0.01 degrees wide (or half the cone, for a tinier cone).
+                let soft = self
+                    .constant(softness, "softness")?
+                    .min(outer)
+                    .max(MIN_SPOT_SOFTNESS.min(outer * 0.5));
                 (
                     LightKind::Spot {
                         position: self.constant3(position, "position")?,
@@ -904,6 +909,9 @@ impl Lowerer<'_> {
         })
     }
 }
+
+/// The narrowest soft edge of a spot light's cone, in degrees.
+const MIN_SPOT_SOFTNESS: f32 = 0.01;
 
 /// Where the default light is when a scene names none: above, right and in front.
 pub const DEFAULT_LIGHT: [f32; 3] = [6.0, 10.0, 8.0];

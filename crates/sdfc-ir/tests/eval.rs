@@ -287,3 +287,18 @@ fn time_animates_expressions() {
     assert!((at(0.0) - 2.0).abs() < 1e-6);
     assert!((at(std::f32::consts::FRAC_PI_2) - 1.5).abs() < 1e-6);
 }
+
+#[test]
+fn a_spot_light_without_softness_keeps_a_soft_edge_every_gpu_defines() {
+    // smoothstep(e, e, x) is undefined in GLSL and WGSL (the CPU twin divided by zero).
+    let src = "Scene(root: Sphere(radius: 1), lights: [Spot(position: (0, 5, 0), direction: (0, -1, 0), angle: 30, softness: 0)])";
+    let p = program(src, true);
+    match p.lights[0].kind {
+        sdfc_ir::LightKind::Spot {
+            cos_outer,
+            cos_inner,
+            ..
+        } => assert!(cos_inner > cos_outer, "{cos_inner} <= {cos_outer}"),
+        ref other => panic!("{other:?}"),
+    }
+}
