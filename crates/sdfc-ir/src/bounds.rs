@@ -198,6 +198,14 @@ impl<'a> Bounds<'a> {
                 Self::along(axis, self.hi(h) + c, c)
             }
             Node::Transform { m, t, child } => {
+                // A chain of constant rigid motions is bounded as the one motion folding
+                // merges it into, so an unfolded program is bounded like its folded twin.
+                if let Some((v, inner)) = self.constant_chain(&m, &t, child) {
+                    let c = self.level(inner, r);
+                    if c.is_finite() {
+                        return rigid(&v, &c);
+                    }
+                }
                 let c = self.level(child, r);
                 if !c.is_finite() && m.iter().zip(IDENTITY).all(|(&e, i)| pool.known_is(e, i)) {
                     // Translation of an unbounded child: shift the finite sides only.
@@ -214,28 +222,7 @@ impl<'a> Bounds<'a> {
                 let consts: Option<Vec<f32>> =
                     m.iter().chain(t.iter()).map(|&e| pool.known(e)).collect();
                 match consts {
-                    Some(v) => {
-                        let mut out = Aabb {
-                            lo: [INF; 3],
-                            hi: [-INF; 3],
-                        };
-                        for corner in 0..8 {
-                            let q = [0, 1, 2].map(|i| {
-                                if corner >> i & 1 == 1 {
-                                    c.hi[i]
-                                } else {
-                                    c.lo[i]
-                                }
-                            });
-                            let d = [q[0] - v[9], q[1] - v[10], q[2] - v[11]];
-                            for i in 0..3 {
-                                let p = v[i] * d[0] + v[3 + i] * d[1] + v[6 + i] * d[2];
-                                out.lo[i] = out.lo[i].min(p);
-                                out.hi[i] = out.hi[i].max(p);
-                            }
-                        }
-                        out
-                    }
+                    Some(v) => rigid(&v.try_into().expect("12 constants"), &c),
                     None => moving_rigid(pool, &m, &t, &c),
                 }
             }
@@ -368,6 +355,76 @@ impl<'a> Bounds<'a> {
             .expand(r),
         }
     }
+}
+
+impl Bounds<'_> {
+    /// For a constant rigid motion whose child is another one: the merged motion (the 9
+    /// matrix entries then the offset, computed in the order the transform-merging pass
+    /// folds them) and the first node below the chain; `None` for a lone or moving motion.
+    fn constant_chain(&self, m: &[E; 9], t: &V3, child: N) -> Option<([f32; 12], N)> {
+        let known = |m: &[E; 9], t: &V3| -> Option<[f32; 12]> {
+            let v: Option<Vec<f32>> = m.iter().chain(t).map(|&e| self.pool.known(e)).collect();
+            v.map(|v| v.try_into().expect("12 entries"))
+        };
+        let mut chain = vec![known(m, t)?];
+        let mut n = child;
+        while let Node::Transform {
+            m: m2,
+            t: t2,
+            child,
+        } = self.graph.node(n)
+        {
+            let Some(w) = known(m2, t2) else { break };
+            chain.push(w);
+            n = *child;
+        }
+        if chain.len() < 2 {
+            return None;
+        }
+        // Folding builds bottom-up: each motion merges with the already merged one below it,
+        // whose child sees m2 (m1 p + t1) + t2 (see passes/transforms.rs).
+        let mut w = chain.pop().expect("two or more");
+        while let Some(v) = chain.pop() {
+            let mut out = [0.0f32; 12];
+            for r in 0..3 {
+                for c in 0..3 {
+                    let mut acc = w[r * 3] * v[c];
+                    for k in 1..3 {
+                        acc += w[r * 3 + k] * v[k * 3 + c];
+                    }
+                    out[r * 3 + c] = acc;
+                }
+                let mt = w[r * 3] * v[9] + w[r * 3 + 1] * v[10] + w[r * 3 + 2] * v[11];
+                out[9 + r] = mt + w[9 + r];
+            }
+            w = out;
+        }
+        Some((w, n))
+    }
+}
+
+/// The bound of `p = mᵀ (q - t)` for `q` in `c`, `v` the constant `m` (row-major) then `t`.
+fn rigid(v: &[f32; 12], c: &Aabb) -> Aabb {
+    let mut out = Aabb {
+        lo: [INF; 3],
+        hi: [-INF; 3],
+    };
+    for corner in 0..8 {
+        let q = [0, 1, 2].map(|i| {
+            if corner >> i & 1 == 1 {
+                c.hi[i]
+            } else {
+                c.lo[i]
+            }
+        });
+        let d = [q[0] - v[9], q[1] - v[10], q[2] - v[11]];
+        for i in 0..3 {
+            let p = v[i] * d[0] + v[3 + i] * d[1] + v[6 + i] * d[2];
+            out.lo[i] = out.lo[i].min(p);
+            out.hi[i] = out.hi[i].max(p);
+        }
+    }
+    out
 }
 
 /// The bound of `p = mᵀ (q - t)` for `q` in `c`, where `m` (a rotation) or `t` moves: each

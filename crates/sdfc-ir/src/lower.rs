@@ -657,11 +657,19 @@ impl Lowerer<'_> {
             )
             .with_help("use a smaller rate"));
         }
-        if !matches!(
-            self.graph.node(warp),
-            Node::Twist { .. } | Node::Taper { .. } | Node::Bend { .. }
-        ) {
-            // Folded away (an identity warp): nothing to correct.
+        let pool = &self.pool;
+        let identity = match *self.graph.node(warp) {
+            Node::Twist { rate, curve, .. } => {
+                pool.known_is(rate, 0.0) && pool.known_is(curve, 0.0)
+            }
+            Node::Taper { base, rate, .. } => pool.known_is(base, 1.0) && pool.known_is(rate, 0.0),
+            Node::Bend { rate, .. } => pool.known_is(rate, 0.0),
+            // Folded away.
+            _ => true,
+        };
+        if identity {
+            // Nothing to correct, folded or not (an unfolded program keeps the identity warp,
+            // and must compute the folded program's field).
             return Ok(warp);
         }
         // The radius about the warp's axis that holds the warped shape.
