@@ -2,6 +2,8 @@
 //! tolerance against both renderers. Regenerate after an intended change with
 //! `SDFC_UPDATE_GOLDEN=1 cargo test -p sdfc-render --test golden` and review the pictures.
 
+mod common;
+
 use sdfc_render::compare::compare;
 use sdfc_render::gpu::{Gpu, ShaderPath};
 use sdfc_render::{Request, View, cpu, png};
@@ -13,13 +15,7 @@ fn six_tasks_match_their_golden_images() {
     let update = std::env::var("SDFC_UPDATE_GOLDEN").is_ok_and(|v| v == "1");
     let gpu = Gpu::new();
     if gpu.is_err() {
-        let allowed = std::env::var("SDFC_ALLOW_NO_GPU").is_ok_and(|v| v == "1")
-            && std::env::var_os("CI").is_none();
-        assert!(
-            allowed,
-            "{}: golden tests need a GPU adapter (install mesa-vulkan-drivers)",
-            gpu.as_ref().err().unwrap()
-        );
+        common::skip_without_gpu(gpu.as_ref().err().unwrap(), "the golden images");
     }
     for i in 1..=6 {
         let loaded = sdfc_scene::load(&format!("{ROOT}scenes/task{i}.ron")).unwrap();

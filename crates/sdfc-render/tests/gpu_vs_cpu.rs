@@ -1,6 +1,8 @@
 //! The GPU images (WGSL and GLSL 4.50, on lavapipe in CI) agree with the CPU renderer, and the
 //! tick's visual requirements hold on the rendered pictures.
 
+mod common;
+
 use glam::{Vec2, Vec3};
 use sdfc_ir::Program;
 use sdfc_render::compare::compare;
@@ -14,13 +16,7 @@ fn gpu() -> Option<Gpu> {
     match Gpu::new() {
         Ok(g) => Some(g),
         Err(e) => {
-            let allowed = std::env::var("SDFC_ALLOW_NO_GPU").is_ok_and(|v| v == "1")
-                && std::env::var_os("CI").is_none();
-            assert!(
-                allowed,
-                "{e}: GPU tests need an adapter (install mesa-vulkan-drivers for lavapipe)"
-            );
-            eprintln!("skipping GPU comparison: {e}");
+            common::skip_without_gpu(&e, "GPU comparison");
             None
         }
     }

@@ -7,6 +7,8 @@
 //! Adding a prelude item? Add its row to `twins()` below, or its name with the reason to
 //! `NOT_TWINNED`; `every_prelude_item_is_twinned_or_excused` fails until you do.
 
+mod common;
+
 use std::f32::consts::{FRAC_1_SQRT_2, FRAC_PI_2, FRAC_PI_4, PI};
 
 use glam::{Vec2, Vec3};
@@ -748,13 +750,7 @@ fn gpu() -> Option<(wgpu::Device, wgpu::Queue)> {
     match opened {
         Ok(g) => Some(g),
         Err(e) => {
-            let allowed = std::env::var("SDFC_ALLOW_NO_GPU").is_ok_and(|v| v == "1")
-                && std::env::var_os("CI").is_none();
-            assert!(
-                allowed,
-                "{e}: GPU tests need an adapter (install mesa-vulkan-drivers for lavapipe)"
-            );
-            eprintln!("skipping the prelude twin checks: {e}");
+            common::skip_without_gpu(&e, "the prelude twin checks");
             None
         }
     }

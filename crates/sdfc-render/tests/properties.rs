@@ -2,6 +2,8 @@
 //! CPU evaluator is finite and a valid distance bound; folding changes nothing; and the GPU
 //! (lavapipe in CI) renders them like the CPU renderer.
 
+mod common;
+
 use glam::Vec3;
 use proptest::prelude::*;
 use sdfc_codegen::{Stage, Target};
@@ -159,12 +161,7 @@ fn random_scenes_render_alike_on_gpu_and_cpu() {
     let gpu = match Gpu::new() {
         Ok(g) => g,
         Err(e) => {
-            let allowed = std::env::var("SDFC_ALLOW_NO_GPU").is_ok_and(|v| v == "1")
-                && std::env::var_os("CI").is_none();
-            assert!(
-                allowed,
-                "{e}: this test needs a GPU adapter (install mesa-vulkan-drivers)"
-            );
+            common::skip_without_gpu(&e, "the random GPU renders");
             return;
         }
     };

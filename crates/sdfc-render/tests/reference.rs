@@ -4,6 +4,8 @@
 //! Each is plain sphere tracing, so it also takes the steps of the generated shader with
 //! every acceleration off.
 
+mod common;
+
 use sdfc_ir::Accel;
 use sdfc_render::compare::{Difference, compare};
 use sdfc_render::gpu::{Gpu, ShaderPath};
@@ -81,13 +83,7 @@ fn reference_shaders_draw_the_generated_pictures() {
     let gpu = match Gpu::new() {
         Ok(gpu) => gpu,
         Err(e) => {
-            let allowed = std::env::var("SDFC_ALLOW_NO_GPU").is_ok_and(|v| v == "1")
-                && std::env::var_os("CI").is_none();
-            assert!(
-                allowed,
-                "{e}: reference tests need a GPU adapter (install mesa-vulkan-drivers)"
-            );
-            eprintln!("skipping the reference shaders: {e}");
+            common::skip_without_gpu(&e, "the reference shaders");
             return;
         }
     };

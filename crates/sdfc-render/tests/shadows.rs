@@ -3,6 +3,8 @@
 //! twin and in the shaders, and no soft variant darkens a surface that faces the light with
 //! nothing in the way. The scenes are the repros, kept in tests/regressions.
 
+mod common;
+
 use glam::{Vec2, Vec3};
 use sdfc_ir::{Accel, LightKind, Program, Shadow};
 use sdfc_render::cpu::Renderer;
@@ -268,13 +270,7 @@ fn gpu() -> Option<Gpu> {
     match Gpu::new() {
         Ok(g) => Some(g),
         Err(e) => {
-            let allowed = std::env::var("SDFC_ALLOW_NO_GPU").is_ok_and(|v| v == "1")
-                && std::env::var_os("CI").is_none();
-            assert!(
-                allowed,
-                "{e}: GPU tests need an adapter (install mesa-vulkan-drivers for lavapipe)"
-            );
-            eprintln!("skipping GPU comparison: {e}");
+            common::skip_without_gpu(&e, "GPU comparison");
             None
         }
     }
