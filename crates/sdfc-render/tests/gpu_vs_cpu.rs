@@ -6,21 +6,10 @@ mod common;
 use glam::{Vec2, Vec3};
 use sdfc_ir::Program;
 use sdfc_render::compare::compare;
-use sdfc_render::gpu::{Gpu, ShaderPath};
+use sdfc_render::gpu::ShaderPath;
 use sdfc_render::{Request, View, cpu};
 
 const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../");
-
-/// The GPU; missing one fails the test unless SDFC_ALLOW_NO_GPU=1 (never honoured under CI).
-fn gpu() -> Option<Gpu> {
-    match Gpu::new() {
-        Ok(g) => Some(g),
-        Err(e) => {
-            common::skip_without_gpu(&e, "GPU comparison");
-            None
-        }
-    }
-}
 
 fn program(scene: &str) -> Program {
     let loaded = sdfc_scene::load(&format!("{ROOT}{scene}")).unwrap();
@@ -53,7 +42,9 @@ fn request(p: &Program, width: u32, height: u32, view: View) -> Request {
 
 #[test]
 fn gpu_and_cpu_renders_agree_for_every_scene_view_and_shader() {
-    let Some(gpu) = gpu() else { return };
+    let Some(gpu) = common::gpu("the GPU comparison") else {
+        return;
+    };
     for scene in scenes() {
         let p = program(&scene);
         for view in [View::Shaded, View::Steps] {
@@ -78,7 +69,9 @@ fn gpu_and_cpu_renders_agree_for_every_scene_view_and_shader() {
 
 #[test]
 fn odd_sizes_read_back_row_by_row() {
-    let Some(gpu) = gpu() else { return };
+    let Some(gpu) = common::gpu("the GPU comparison") else {
+        return;
+    };
     let p = program("scenes/task1.ron");
     let req = request(&p, 641, 481, View::Shaded);
     let img = gpu
@@ -118,7 +111,9 @@ fn hits_unit_cube(ro: Vec3, rd: Vec3) -> bool {
 
 #[test]
 fn task1_cube_is_complete_at_oblique_views() {
-    let Some(gpu) = gpu() else { return };
+    let Some(gpu) = common::gpu("the GPU comparison") else {
+        return;
+    };
     let p = program("scenes/task1.ron");
     let prepared = gpu.prepare(&p, ShaderPath::Wgsl).unwrap();
     for eye in [
@@ -213,7 +208,9 @@ fn count_near(img: &[u8], target: Vec3, tol: f32) -> usize {
 
 #[test]
 fn task3_plane_shows_bands_and_black_lines() {
-    let Some(gpu) = gpu() else { return };
+    let Some(gpu) = common::gpu("the GPU comparison") else {
+        return;
+    };
     let p = program("scenes/task3.ron");
     // Look straight down on the plane from above, away from the objects' tops.
     let camera = sdfc_ir::Camera {
@@ -254,7 +251,9 @@ fn task3_plane_shows_bands_and_black_lines() {
 
 #[test]
 fn task5_shadow_is_soft() {
-    let Some(gpu) = gpu() else { return };
+    let Some(gpu) = common::gpu("the GPU comparison") else {
+        return;
+    };
     // The same scene with soft, hard, no shadows, and no light, seen from above the ground.
     let src = std::fs::read_to_string(format!("{ROOT}scenes/task5.ron")).unwrap();
     let variant = |shadow: &str, intensity: f32| {
@@ -320,7 +319,9 @@ fn task5_shadow_is_soft() {
 
 #[test]
 fn task6_rings_repeat_to_the_horizon() {
-    let Some(gpu) = gpu() else { return };
+    let Some(gpu) = common::gpu("the GPU comparison") else {
+        return;
+    };
     let p = program("scenes/task6.ron");
     let camera = sdfc_ir::Camera {
         position: [0.0, 6.0, 0.0],

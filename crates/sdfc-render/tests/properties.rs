@@ -10,7 +10,7 @@ use sdfc_codegen::{Stage, Target};
 use sdfc_ir::eval::Frame;
 use sdfc_ir::{Options, Program};
 use sdfc_render::compare::compare;
-use sdfc_render::gpu::{Gpu, ShaderPath};
+use sdfc_render::gpu::ShaderPath;
 use sdfc_render::{Request, View, cpu};
 
 /// A small positive number, as scene text.
@@ -158,12 +158,8 @@ proptest! {
 
 #[test]
 fn random_scenes_render_alike_on_gpu_and_cpu() {
-    let gpu = match Gpu::new() {
-        Ok(g) => g,
-        Err(e) => {
-            common::skip_without_gpu(&e, "the random GPU renders");
-            return;
-        }
+    let Some(gpu) = common::gpu("the random GPU renders") else {
+        return;
     };
     let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig {
         cases: 16,

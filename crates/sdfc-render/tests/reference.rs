@@ -80,12 +80,8 @@ fn reference_vs_generated(gpu: &Gpu, scene: &str, shader: &str) -> Row {
 
 #[test]
 fn reference_shaders_draw_the_generated_pictures() {
-    let gpu = match Gpu::new() {
-        Ok(gpu) => gpu,
-        Err(e) => {
-            common::skip_without_gpu(&e, "the reference shaders");
-            return;
-        }
+    let Some(gpu) = common::gpu("the reference shaders") else {
+        return;
     };
     let mut failures = vec![];
     for (scene, shader) in TASKS {

@@ -8,7 +8,7 @@ mod common;
 use glam::{Vec2, Vec3};
 use sdfc_ir::{Accel, LightKind, Program, Shadow};
 use sdfc_render::cpu::Renderer;
-use sdfc_render::gpu::{Gpu, ShaderPath};
+use sdfc_render::gpu::ShaderPath;
 use sdfc_render::{Request, View, camera};
 
 const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../");
@@ -125,7 +125,9 @@ fn accelerated_soft_shadows_keep_the_naive_penumbra() {
 /// by more than 0.1 on the jagged repro).
 #[test]
 fn the_accelerated_shaders_keep_the_naive_penumbra() {
-    let Some(gpu) = gpu() else { return };
+    let Some(gpu) = common::gpu("the GPU shadow comparison") else {
+        return;
+    };
     let (w, h) = (320, 240);
     for scene in [JAGGED, BLACK_SPOT] {
         let naive = program(scene, Accel::naive());
@@ -262,16 +264,5 @@ fn a_ray_passing_beside_the_bound_keeps_its_penumbra() {
             (a - b).abs() < 1e-4,
             "improved {improved}: naive {a}, accelerated {b}"
         );
-    }
-}
-
-/// The GPU; missing one fails the test unless SDFC_ALLOW_NO_GPU=1 (never honoured under CI).
-fn gpu() -> Option<Gpu> {
-    match Gpu::new() {
-        Ok(g) => Some(g),
-        Err(e) => {
-            common::skip_without_gpu(&e, "GPU comparison");
-            None
-        }
     }
 }

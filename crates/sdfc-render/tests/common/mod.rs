@@ -1,4 +1,18 @@
-//! What the GPU integration tests share.
+//! What the GPU integration tests share. Each test binary uses part of it.
+#![allow(dead_code)]
+
+use sdfc_render::gpu::Gpu;
+
+/// The GPU (lavapipe in CI), or `None` where [`skip_without_gpu`] allows skipping `what`.
+pub fn gpu(what: &str) -> Option<Gpu> {
+    match Gpu::new() {
+        Ok(g) => Some(g),
+        Err(e) => {
+            skip_without_gpu(&e, what);
+            None
+        }
+    }
+}
 
 /// Called when no GPU adapter could be opened (`error`): the test may then skip `what` only
 /// with `SDFC_ALLOW_NO_GPU=1`, and never under CI, where every GPU test runs on lavapipe; any
