@@ -1,10 +1,13 @@
 #!/bin/bash
 # Every GPU figure docs/performance.md needs, in one run on a GPU machine that has no registry
 # access: the task table (generated vs naive vs hand-written), the appendix scenes at three
-# times, and the scaling scenes, at 1920x1080, into $OUT. Bundle it first, here:
+# times, the per-phase breakdown and the scaling scenes, at 1920x1080, into $OUT. Bundle it
+# first, here:
 #   cargo build --release && mkdir -p .device && cp target/release/sdfc .device/sdfc
 #   and the Vulkan loader packages in .gl/ (libvulkan1 libegl1 libglvnd0 libopengl0 libgl1
 #   libglx0 libgles2, downloaded with apt-get download), both ignored by git;
+#   and the phase variants: for t in 1 2 3 4 5 6; do sdfc compile scenes/task$t.ron --target
+#   wgsl -o /tmp/task$t.wgsl; python3 docs/phase-variants.py /tmp/task$t.wgsl .device/phases; done
 # then run `bash docs/gpu-figures.sh` there with .gl and .device carried and OUT set.
 set -u
 for f in .gl/*.deb; do dpkg -x $f /; done; ldconfig
@@ -17,6 +20,13 @@ if ! echo "$probe" | grep -qi nvidia; then
 fi
 echo "$probe" > $OUT/probe.txt
 SDFC=$B timeout 240 sh docs/performance.sh 1920 1080 30 > $OUT/tasks.md 2> $OUT/tasks.err
+# Where the time goes: each task's generated shader with one phase removed.
+for f in .device/phases/*.wgsl; do
+  t=$(basename $f | cut -d. -f1)
+  timeout 20 $B bench scenes/$t.ron --shader $f --width 1920 --height 1080 --frames 30
+done > $OUT/phases.jsonl 2> $OUT/phases.err
+# The run-to-run spread: the task table again.
+SDFC=$B timeout 240 sh docs/performance.sh 1920 1080 30 > $OUT/tasks2.md 2>> $OUT/tasks.err
 {
 for t in 0.5 1.3 2.0; do
   for a in "" "--naive" "--shader benches/reference/appendix_c.wgsl"; do
