@@ -63,7 +63,7 @@ impl Gpu {
         })
     }
 
-    /// The adapter and backend, for the user ("Vulkan: llvmpipe (LLVM 15) [software]").
+    /// The adapter and backend, for the user ("Vulkan: llvmpipe (LLVM 15) \[software\]").
     pub fn describe(&self) -> String {
         let kind = match self.info.device_type {
             wgpu::DeviceType::Cpu => " [software]",
