@@ -11,7 +11,7 @@ mod span;
 mod suggest;
 pub mod syntax;
 
-pub use check::{CAMERA_PRESETS, MAX_REPEAT_COPIES, MAX_STEPS, check};
+pub use check::{CAMERA_PRESETS, Checked, MAX_REPEAT_COPIES, MAX_STEPS, Rotation, check};
 pub use error::{Diagnostic, ErrorKind, LoadError};
 pub use schema::*;
 pub use span::{Span, Spanned};
@@ -22,30 +22,32 @@ pub const MAX_FILE_BYTES: u64 = 16 * 1024 * 1024;
 
 /// Parses and checks scene text; every problem found is returned, in source order. Syntax
 /// errors stop at the first; schema and semantic errors are all reported.
-pub fn parse_str(src: &str) -> Result<Scene, Vec<Diagnostic>> {
+pub fn parse_str(src: &str) -> Result<Checked, Vec<Diagnostic>> {
     let value = syntax::parse(src).map_err(|d| vec![d])?;
     let recovered = recover::scene(value, src.len());
     let mut problems = recovered.errors;
-    if let Some(scene) = &recovered.scene {
-        // What the checker says about a placeholder, or about a node holding one (an empty
-        // list standing in for a bad one), is not about the user's text.
-        let patched = &recovered.patched;
-        problems.extend(check(scene).into_iter().filter(|d| {
-            !patched.iter().any(|p| {
-                (p.start <= d.span.start && d.span.end <= p.end)
-                    || (d.span.start < p.end && p.start < d.span.end)
-            })
-        }));
-    }
     match recovered.scene {
-        Some(scene) if problems.is_empty() => Ok(scene),
-        _ => {
-            // Stable, so two problems at one place keep the order they were found in.
-            problems.sort_by_key(|d| d.span.start);
-            problems.dedup();
-            Err(problems)
+        Some(scene) if problems.is_empty() => match check(scene) {
+            Ok(checked) => return Ok(checked),
+            Err(found) => problems = found,
+        },
+        Some(scene) => {
+            // What the checker says about a placeholder, or about a node holding one (an empty
+            // list standing in for a bad one), is not about the user's text.
+            let patched = &recovered.patched;
+            problems.extend(check::problems(&scene).into_iter().filter(|d| {
+                !patched.iter().any(|p| {
+                    (p.start <= d.span.start && d.span.end <= p.end)
+                        || (d.span.start < p.end && p.start < d.span.end)
+                })
+            }));
         }
+        None => {}
     }
+    // Stable, so two problems at one place keep the order they were found in.
+    problems.sort_by_key(|d| d.span.start);
+    problems.dedup();
+    Err(problems)
 }
 
 /// A scene read from a file, with its source kept for later diagnostics.
@@ -56,7 +58,7 @@ pub struct Loaded {
     /// The file's text.
     pub source: String,
     /// The checked scene.
-    pub scene: Scene,
+    pub scene: Checked,
 }
 
 impl Loaded {

@@ -200,7 +200,8 @@ fn new_operators_and_functions_parse() {
         "atan2(sin(time), cos(time)) + 4",
         "sqrt(1 + time * time)",
     ] {
-        let src = format!("Scene(root: Sphere(radius: \"{ok}\"))");
+        // An offset takes any value, so only the parse is judged.
+        let src = format!("Scene(root: Plane(offset: \"{ok}\"))");
         check(&src, &[]);
     }
 }

@@ -8,14 +8,12 @@ mod node;
 mod scalar;
 
 use serde::Deserialize;
-use serde::de::{self, Deserializer, MapAccess, Visitor};
+use serde::de::{Deserializer, MapAccess, Visitor};
 
 pub use look::{Background, Camera, Light, Material, Render, Shadow, Texture};
 pub use node::{Axis, Node, Tree};
 pub use scalar::{Scalar, Vector};
 
-use crate::de::encode;
-use crate::error::{Diagnostic, ErrorKind};
 use crate::span::Spanned;
 
 /// A whole scene file.
@@ -50,7 +48,7 @@ pub struct Scene {
     pub render: Render,
 }
 
-/// A map from names to values that keeps the file's order and rejects duplicate names.
+/// A map from names to values that keeps the file's order; the checker judges the names.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Named<T>(pub Vec<(Spanned<String>, T)>);
 
@@ -83,32 +81,6 @@ impl<'de, T: Deserialize<'de>> Deserialize<'de> for Named<T> {
             fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Named<T>, A::Error> {
                 let mut out: Vec<(Spanned<String>, T)> = Vec::new();
                 while let Some(key) = map.next_key::<Spanned<String>>()? {
-                    if out.iter().any(|(k, _)| k.value == key.value) {
-                        return Err(de::Error::custom(encode(
-                            &Diagnostic::new(
-                                ErrorKind::Reference,
-                                key.span,
-                                format!("`{}` is defined twice", key.value),
-                            )
-                            .with_label("second definition")
-                            .with_help("rename one of them"),
-                        )));
-                    }
-                    if key.value.is_empty()
-                        || !key
-                            .value
-                            .chars()
-                            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
-                    {
-                        return Err(de::Error::custom(encode(
-                            &Diagnostic::new(
-                                ErrorKind::Reference,
-                                key.span,
-                                format!("`{}` is not a usable name", key.value),
-                            )
-                            .with_label("names use letters, digits, `_` and `-`"),
-                        )));
-                    }
                     let value = map.next_value::<T>()?;
                     out.push((key, value));
                 }

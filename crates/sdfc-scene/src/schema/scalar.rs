@@ -117,33 +117,14 @@ impl<'de> Deserialize<'de> for RawVec {
     }
 }
 
-fn value_error(span: Span, message: String, label: &str) -> String {
-    encode(&Diagnostic::new(ErrorKind::Value, span, message).with_label(label))
-}
-
-/// Turns a number or expression text, written at `span`, into a scalar.
+/// Turns a number or expression text, written at `span`, into a scalar. Whether a number is
+/// a normal 32-bit float is the checker's rule.
 fn scalar<E: de::Error>(raw: Raw, span: Span) -> Result<Scalar, E> {
     let expr = match raw {
-        Raw::Number(v) => {
-            if v.abs() > f32::MAX as f64 {
-                return Err(E::custom(value_error(
-                    span,
-                    format!("{v} is out of the 32-bit float range (±3.4e38)"),
-                    "too large",
-                )));
-            }
-            if v != 0.0 && v.abs() < f32::MIN_POSITIVE as f64 {
-                return Err(E::custom(value_error(
-                    span,
-                    format!("{v} is too small for a normal 32-bit float"),
-                    "a denormal; use 0 or a larger value",
-                )));
-            }
-            Expr {
-                kind: ExprKind::Num(v),
-                span,
-            }
-        }
+        Raw::Number(v) => Expr {
+            kind: ExprKind::Num(v),
+            span,
+        },
         Raw::Text(text) => {
             // Columns inside the string are exact only without escapes.
             if text.contains(['\\', '"']) {

@@ -1,0 +1,217 @@
+//! The SDF tree's nodes, each lowered to the IR node (or warp and its correction) it means.
+
+use super::Lowerer;
+use crate::node::{N, Node};
+use sdfc_scene::{self as scene, Diagnostic, Rotation, Tree};
+
+impl Lowerer<'_> {
+    pub(super) fn node(&mut self, tree: &Tree) -> Result<N, Diagnostic> {
+        use scene::Node as S;
+        let node = match &tree.value {
+            S::Sphere { radius } => Node::Sphere {
+                r: self.scalar(radius),
+            },
+            S::Cuboid { half_size } => Node::Box {
+                h: self.vector(half_size),
+            },
+            S::CheapBox { half_size } => Node::CheapBox {
+                h: self.vector(half_size),
+            },
+            S::RoundBox { half_size, radius } => Node::RoundBox {
+                h: self.vector(half_size),
+                r: self.scalar(radius),
+            },
+            S::Plane { normal, offset } => {
+                let n = self.vector(normal);
+                Node::Plane {
+                    n: self.normalize(n),
+                    d: self.scalar(offset),
+                }
+            }
+            S::Torus { major, minor, axis } => Node::Torus {
+                major: self.scalar(major),
+                minor: self.scalar(minor),
+                axis: axis.index() as u8,
+            },
+            S::Cylinder {
+                radius,
+                half_height,
+                axis,
+            } => Node::Cylinder {
+                r: self.scalar(radius),
+                h: self.scalar(half_height),
+                axis: axis.index() as u8,
+            },
+            S::Capsule {
+                radius,
+                half_height,
+                axis,
+            } => Node::Capsule {
+                r: self.scalar(radius),
+                h: self.scalar(half_height),
+                axis: axis.index() as u8,
+            },
+            S::Ellipsoid { radii } => Node::Ellipsoid {
+                radii: self.vector(radii),
+            },
+            S::Translate { by, child } => {
+                let child = self.tree(child)?;
+                let v = self.vector(by);
+                let t = v.map(|e| self.pool.neg(e));
+                Node::Transform {
+                    m: self.identity(),
+                    t,
+                    child,
+                }
+            }
+            S::Rotate {
+                axis,
+                degrees,
+                euler,
+                child,
+            } => {
+                let child = self.tree(child)?;
+                let r = match Rotation::of(axis, degrees, euler, tree.span)? {
+                    Rotation::Axis { axis, degrees } => {
+                        let a = self.vector(axis);
+                        let a = self.normalize(a);
+                        let d = self.scalar(degrees);
+                        let ang = self.radians(d);
+                        self.rotation(a, ang)
+                    }
+                    Rotation::Euler(e) => {
+                        let e = self.vector(e);
+                        self.euler(e)
+                    }
+                };
+                // The child sees the inverse rotation, the transpose.
+                Node::Transform {
+                    m: Self::transpose(r),
+                    t: [self.pool.c(0.0); 3],
+                    child,
+                }
+            }
+            S::Scale { by, child } => {
+                let child = self.tree(child)?;
+                let s = self.vector(by);
+                if s[0] == s[1] && s[1] == s[2] {
+                    Node::Scale { s: s[0], child }
+                } else {
+                    Node::Stretch { s, child }
+                }
+            }
+            S::Union(c) => Node::Union(self.children(c)?),
+            S::Intersection(c) => Node::Intersection(self.children(c)?),
+            S::Difference(c) => Node::Difference(self.children(c)?),
+            S::SmoothUnion { k, children } => Node::SmoothUnion {
+                k: self.scalar(k),
+                children: self.children(children)?,
+            },
+            S::SmoothIntersection { k, children } => Node::SmoothIntersection {
+                k: self.scalar(k),
+                children: self.children(children)?,
+            },
+            S::SmoothDifference { k, children } => Node::SmoothDifference {
+                k: self.scalar(k),
+                children: self.children(children)?,
+            },
+            S::Round { radius, child } => Node::Round {
+                r: self.scalar(radius),
+                child: self.tree(child)?,
+            },
+            S::Onion { thickness, child } => Node::Onion {
+                t: self.scalar(thickness),
+                child: self.tree(child)?,
+            },
+            S::Repeat { period, child } => {
+                let child = self.tree(child)?;
+                let p = self.vector(period);
+                self.fits_cell(child, p, None, period.span, tree.span)?;
+                let repeated = p.map(|e| !self.pool.known_is(e, 0.0));
+                Node::Repeat {
+                    period: p,
+                    near: self.near(child, repeated),
+                    child,
+                }
+            }
+            S::RepeatLimited {
+                period,
+                count,
+                child,
+            } => {
+                let child = self.tree(child)?;
+                let p = self.vector(period);
+                self.fits_cell(child, p, Some(count.value), period.span, tree.span)?;
+                Node::RepeatLimited {
+                    period: p,
+                    count: count.value,
+                    near: self.near(child, count.value.map(|c| c > 1)),
+                    child,
+                }
+            }
+            S::Mirror { axes, child } => {
+                let mut a = [false; 3];
+                for x in &axes.value {
+                    a[x.index()] = true;
+                }
+                Node::Mirror {
+                    axes: a,
+                    child: self.tree(child)?,
+                }
+            }
+            S::Twist {
+                axis,
+                rate,
+                curve,
+                child,
+            } => {
+                let child = self.tree(child)?;
+                let (r, c) = (self.scalar(rate), self.scalar(curve));
+                let (rate, curve) = (self.radians(r), self.radians(c));
+                let warp = self.build(Node::Twist {
+                    axis: axis.index() as u8,
+                    rate,
+                    curve,
+                    child,
+                });
+                return self.correct(warp, child, tree);
+            }
+            S::Taper {
+                axis,
+                rate,
+                base,
+                child,
+            } => {
+                let child = self.tree(child)?;
+                let (rate, base) = (self.scalar(rate), self.scalar(base));
+                let warp = self.build(Node::Taper {
+                    axis: axis.index() as u8,
+                    base,
+                    rate,
+                    child,
+                });
+                return self.correct(warp, child, tree);
+            }
+            S::Bend { rate, child } => {
+                let child = self.tree(child)?;
+                let r = self.scalar(rate);
+                let rate = self.radians(r);
+                let warp = self.build(Node::Bend { rate, child });
+                return self.correct(warp, child, tree);
+            }
+            S::Material { name, child } => {
+                let child = self.tree(child)?;
+                let index = self.scene.material_index(name)?;
+                Node::Paint {
+                    material: index as u32,
+                    child,
+                }
+            }
+            S::Ref(name) => {
+                let def = self.def(&name.value, self.scene.definition(name)?)?;
+                return Ok(self.defs[def].node);
+            }
+        };
+        Ok(self.build(node))
+    }
+}
