@@ -1,5 +1,7 @@
-// sdfc runtime prelude (GLSL, shared by every dialect). Each `// @item NAME` section is
-// emitted only when the generated code uses NAME. Its twin is prelude.wgsl.
+// sdfc runtime prelude (GLSL, shared by every dialect), generated from prelude.wgsl by
+// crates/sdfc-codegen/src/prelude/translate.rs: do not edit; change prelude.wgsl and run
+// `UPDATE_PRELUDE=1 cargo test -p sdfc-codegen prelude`. Each `// @item NAME` section is
+// emitted only when the generated code uses NAME.
 
 // @item Sample
 /// A distance with the surface that produced it.
@@ -76,7 +78,7 @@ vec2 smooth_min(float a, float b, float k) {
 }
 
 // @item mod_f
-/// mod(x, y) = x - y * floor(x / y), spelled out so every dialect agrees.
+/// GLSL's mod: x - y * floor(x / y).
 float mod_f(float x, float y) {
     return x - y * floor(x / y);
 }

@@ -1,5 +1,12 @@
-//! The hand-written runtime prelude in `shaders/`, split into named items so that only the
-//! items a scene uses are emitted.
+//! The runtime prelude in `shaders/`, split into named items so that only the items a scene
+//! uses are emitted. `prelude.wgsl` is written by hand; `prelude.glsl` is derived from it by
+//! [`translate`] and committed, and a test fails when it is stale.
+
+mod glsl;
+mod glsl_names;
+mod lex;
+pub mod translate;
+mod typing;
 
 use std::collections::BTreeSet;
 use std::sync::OnceLock;
