@@ -3,6 +3,9 @@
 use crate::expr::ExprPool;
 use crate::node::{Graph, N};
 
+mod accel;
+pub use accel::{Accel, AccelError, DEFAULT_CONE, DEFAULT_RELAX};
+
 /// A scene lowered to IR, folded and Lipschitz-corrected.
 #[derive(Debug, Clone)]
 pub struct Program {
@@ -40,67 +43,6 @@ pub struct Program {
     /// The planes `dot(p, n) = d` among the root union's children, which rays meet
     /// analytically when `accel.clip` is on; `clip` then bounds the other children only.
     pub planes: Vec<([f32; 3], f32)>,
-}
-
-/// Which accelerations rendering uses. Each keeps the picture (tested against the naive
-/// marcher); [`Accel::naive`] turns them all off, which is the benchmarks' yardstick.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Accel {
-    /// Large unions become a bounding-volume hierarchy, and union children whose bounding
-    /// box is farther than the best distance so far are skipped.
-    pub bounds: bool,
-    /// Rays march only between entering and leaving the scene's bound.
-    pub clip: bool,
-    /// Over-relaxed sphere tracing with this step factor (1 = off).
-    pub relax: f32,
-    /// The hit threshold grows with distance to this many pixel footprints (0 = off).
-    pub cone: f32,
-    /// Normals from four tetrahedral samples instead of six central differences.
-    pub tetra: bool,
-    /// Shadow rays stop at the scene's bound and as soon as they are fully dark.
-    pub shadow_exit: bool,
-}
-
-impl Accel {
-    /// Plain sphere tracing with a fixed epsilon, every node evaluated: what a person writes
-    /// from the tick.
-    pub fn naive() -> Accel {
-        Accel {
-            bounds: false,
-            clip: false,
-            relax: 1.0,
-            cone: 0.0,
-            tetra: false,
-            shadow_exit: false,
-        }
-    }
-
-    /// Whether any acceleration is on.
-    pub fn any(&self) -> bool {
-        *self != Accel::naive()
-    }
-
-    /// Whether rays march with the prelude's `@fast` variant (span, planes, relaxation, cone).
-    pub fn fast_march(&self) -> bool {
-        self.clip || self.cone > 0.0 || self.relax > 1.0
-    }
-}
-
-/// The default set: ray clipping with exact planes, tetrahedral normals and shadow-ray exits.
-/// Over-relaxation and the pixel cone lose or change the picture on the tasks, and the
-/// bounding-volume hierarchy is faster on the CPU renderer but slower on lavapipe (see
-/// docs/performance.md): each is opt-in with `--accel`.
-impl Default for Accel {
-    fn default() -> Accel {
-        Accel {
-            bounds: false,
-            clip: true,
-            relax: 1.0,
-            cone: 0.0,
-            tetra: true,
-            shadow_exit: true,
-        }
-    }
 }
 
 impl Program {
@@ -142,10 +84,6 @@ impl Program {
         )
     }
 }
-
-/// The pixel-cone factor `--accel cone` means. Off by default: on the ground planes and
-/// repetitions of the tasks it moves grazing hits enough to change the picture.
-pub const DEFAULT_CONE: f32 = 0.5;
 
 /// Shadow rays that fall below this much light are fully dark (under half a colour step).
 pub const SHADOW_DARK: f32 = 0.002;

@@ -19,18 +19,19 @@ use crate::gfx::{Drawn, Factory, Gfx};
 use crate::keys::{Action, Preset};
 use crate::orbit::Orbit;
 use crate::reload::{self, Message, Reload};
-use crate::scene::{self, Compiled, Presets};
+use crate::scene::{Compiled, Compiler, Presets};
 use crate::timing::{Clock, FrameTimer};
 use crate::{PreviewError, log, screenshot, title};
 
 /// Pixels of a touchpad's smooth scroll that count as one wheel notch.
 const PIXELS_PER_NOTCH: f64 = 50.0;
 
-/// Opens the window on the scene at `path` (already checked for a display) and runs it.
-pub fn run(path: &str, width: u32, height: u32) -> Result<(), PreviewError> {
+/// Opens the window on the scene at `path` (already checked for a display), compiled with
+/// `compile`, and runs it.
+pub fn run(path: &str, width: u32, height: u32, compile: Compiler) -> Result<(), PreviewError> {
     // Watch before the first read, so a save between the two is not missed.
     let (watcher, events) = reload::watch(Path::new(path))?;
-    let initial = scene::compile(path).map_err(|f| {
+    let initial = compile(path).map_err(|f| {
         eprint!("{}", f.report);
         PreviewError::Scene(format!(
             "`{path}` does not compile; fix it and run `sdfc preview` again"
@@ -44,6 +45,7 @@ pub fn run(path: &str, width: u32, height: u32) -> Result<(), PreviewError> {
     let (factory_tx, factory_rx) = std::sync::mpsc::channel();
     reload::spawn(
         path.to_string(),
+        compile,
         events,
         factory_rx,
         event_loop.create_proxy(),
@@ -359,7 +361,7 @@ impl App {
             height,
             rgba,
             stats: StepStats::default(),
-            device: gfx.adapter().to_string(),
+            device: gfx.adapter(),
             seconds: 0.0,
         };
         let shown = path.strip_prefix(".").unwrap_or(&path).to_path_buf();

@@ -2,9 +2,10 @@
 //! never loses the last good picture.
 //!
 //! The pieces, each in its own module:
-//! - [`scene`] turns the file into WGSL and camera presets, or a printable failure;
+//! - [`scene`] is what the window needs from the file (WGSL and camera presets, or a printable
+//!   failure), made by the caller's [`scene::Compiler`];
 //! - [`reload`] watches the file's folder and recompiles on a worker thread;
-//! - [`gfx`] owns the wgpu surface, the pipelines and the screenshot readback;
+//! - [`gfx`] owns the wgpu surface and the screenshot, over sdfc-render's GPU core;
 //! - [`app`] is the winit event handler that ties them to the keyboard and mouse;
 //! - [`orbit`], [`keys`], [`title`], [`screenshot`] and [`timing`] are small pure helpers.
 
@@ -47,8 +48,14 @@ pub enum PreviewError {
     Window(String),
 }
 
-/// Opens the preview window for the scene at `path` and runs until it is closed.
-pub fn run(path: &str, width: u32, height: u32) -> Result<(), PreviewError> {
+/// Opens the preview window for the scene at `path`, compiled (at start and after each save)
+/// by `compile`, and runs until it is closed.
+pub fn run(
+    path: &str,
+    width: u32,
+    height: u32,
+    compile: scene::Compiler,
+) -> Result<(), PreviewError> {
     // Fail before touching the window system: winit would otherwise report a bare OS error.
     display::check()?;
     if width == 0 || height == 0 {
@@ -56,5 +63,5 @@ pub fn run(path: &str, width: u32, height: u32) -> Result<(), PreviewError> {
             "the window size {width}x{height} is empty"
         )));
     }
-    app::run(path, width, height)
+    app::run(path, width, height, compile)
 }

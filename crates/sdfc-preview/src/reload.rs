@@ -18,7 +18,7 @@ use notify::{Event, EventKind, RecommendedWatcher, RecursiveMode, Watcher};
 use winit::event_loop::EventLoopProxy;
 
 use crate::gfx::Factory;
-use crate::scene::{self, Compiled, Failure};
+use crate::scene::{Compiled, Compiler, Failure};
 use crate::{PreviewError, log};
 
 /// How long the file must stay quiet after an event before it is read: editors that write
@@ -149,10 +149,12 @@ pub fn next_batch(
 }
 
 /// Runs the reload worker on its own thread: waits for the window's pipeline factory, then
-/// recompiles `path` after each batch of events and sends the result through `proxy`.
-/// `last_source` is the text already on screen, so a save that changed nothing is skipped.
+/// recompiles `path` with `compile` after each batch of events and sends the result through
+/// `proxy`. `last_source` is the text already on screen, so a save that changed nothing is
+/// skipped.
 pub fn spawn(
     path: String,
+    compile: Compiler,
     events: Receiver<notify::Result<Event>>,
     factory: Receiver<Factory>,
     proxy: EventLoopProxy<Message>,
@@ -167,6 +169,7 @@ pub fn spawn(
             let Ok(factory) = factory.recv() else { return };
             let mut worker = Worker {
                 path,
+                compile,
                 factory,
                 last_source,
                 number: 0,
@@ -188,6 +191,7 @@ pub fn spawn(
 
 struct Worker {
     path: String,
+    compile: Compiler,
     factory: Factory,
     last_source: Option<String>,
     number: u64,
@@ -200,7 +204,7 @@ impl Worker {
         let read = Instant::now();
         // A compiler bug on some odd scene must not end hot reload (the thread) or the
         // window: the panic's message is printed by the hook, and the save counts as failed.
-        let compiled = catch_unwind(AssertUnwindSafe(|| scene::compile(&self.path)))
+        let compiled = catch_unwind(AssertUnwindSafe(|| (self.compile)(&self.path)))
             .unwrap_or_else(|_| Err(internal_error(&self.path, None)));
         let compiled_at = Instant::now();
         let source = match &compiled {

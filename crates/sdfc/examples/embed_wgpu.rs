@@ -1,12 +1,13 @@
 //! Drawing sdfc's generated WGSL with a wgpu device of your own, headless: the host interface
 //! is a full-screen triangle (`vs_main`, three vertices, no buffers), `fs_main`, and one
-//! uniform buffer at group 0, binding 0 whose layout is [`sdfc::Uniforms`].
+//! uniform buffer at group 0, binding 0 whose layout is [`sdfc::Uniforms`]. The device is
+//! yours; the pipeline, the pass and the readback come from [`sdfc::host`].
 //!
 //! `cargo run -p sdfc --example embed_wgpu` writes nothing; it prints the picture's mean colour
 //! and how far it is from sdfc's own CPU renderer. Without a GPU (or lavapipe) it says so and
 //! exits 0.
 
-use sdfc::{Accel, Device, RenderOptions, Scene, Stage, Target};
+use sdfc::{Accel, Device, RenderOptions, Scene, Stage, Target, host};
 
 const SCENE: &str = r#"Scene(
     name: "Embedded",
@@ -45,136 +46,20 @@ pub fn run() -> Result<bool, Box<dyn std::error::Error>> {
     };
     let (device, queue) = pollster::block_on(adapter.request_device(&Default::default()))?;
 
-    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some("scene"),
-        source: wgpu::ShaderSource::Wgsl(wgsl.into()),
-    });
-    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("sdfc uniforms"),
-        size: std::mem::size_of::<sdfc::Uniforms>() as u64,
-        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    });
-    queue.write_buffer(&buffer, 0, bytemuck::bytes_of(&uniforms));
-    let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-        label: None,
-        entries: &[wgpu::BindGroupLayoutEntry {
-            binding: 0,
-            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Uniform,
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        }],
-    });
-    let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: None,
-        layout: &layout,
-        entries: &[wgpu::BindGroupEntry {
-            binding: 0,
-            resource: buffer.as_entire_binding(),
-        }],
-    });
-    let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("scene"),
-        layout: Some(
-            &device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: None,
-                bind_group_layouts: &[Some(&layout)],
-                immediate_size: 0,
-            }),
-        ),
-        vertex: wgpu::VertexState {
-            module: &module,
-            entry_point: Some("vs_main"),
-            compilation_options: Default::default(),
-            buffers: &[],
-        },
-        primitive: wgpu::PrimitiveState::default(),
-        depth_stencil: None,
-        multisample: wgpu::MultisampleState::default(),
-        fragment: Some(wgpu::FragmentState {
-            module: &module,
-            entry_point: Some("fs_main"),
-            compilation_options: Default::default(),
-            targets: &[Some(wgpu::TextureFormat::Rgba8Unorm.into())],
-        }),
-        multiview_mask: None,
-        cache: None,
-    });
+    // The host interface on this device: one uniform buffer at group 0, binding 0, and a
+    // pipeline of the module's `vs_main` and `fs_main`.
+    let interface = host::Interface::new(&device);
+    let pipeline = interface.wgsl(&wgsl, wgpu::TextureFormat::Rgba8Unorm)?;
+    let block = interface.uniforms();
+    block.write(&queue, &uniforms);
 
-    let texture = device.create_texture(&wgpu::TextureDescriptor {
-        label: None,
-        size: wgpu::Extent3d {
-            width: WIDTH,
-            height: HEIGHT,
-            depth_or_array_layers: 1,
-        },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format: wgpu::TextureFormat::Rgba8Unorm,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        view_formats: &[],
-    });
-    // Rows of a texture copy are padded to 256 bytes.
-    let row = (WIDTH * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
-        * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-    let readback = device.create_buffer(&wgpu::BufferDescriptor {
-        label: None,
-        size: (row * HEIGHT) as u64,
-        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    });
-    let view = texture.create_view(&Default::default());
+    // One frame: the full-screen triangle (3 vertices, no buffers), copied out and read back.
+    let target = host::Offscreen::new(&device, WIDTH, HEIGHT, wgpu::TextureFormat::Rgba8Unorm);
     let mut encoder = device.create_command_encoder(&Default::default());
-    {
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &view,
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                    store: wgpu::StoreOp::Store,
-                },
-            })],
-            ..Default::default()
-        });
-        pass.set_pipeline(&pipeline);
-        pass.set_bind_group(0, &bind, &[]);
-        // The full-screen triangle: the vertex shader makes it from the vertex index.
-        pass.draw(0..3, 0..1);
-    }
-    encoder.copy_texture_to_buffer(
-        wgpu::TexelCopyTextureInfo {
-            texture: &texture,
-            mip_level: 0,
-            origin: wgpu::Origin3d::ZERO,
-            aspect: wgpu::TextureAspect::All,
-        },
-        wgpu::TexelCopyBufferInfo {
-            buffer: &readback,
-            layout: wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(row),
-                rows_per_image: Some(HEIGHT),
-            },
-        },
-        texture.size(),
-    );
+    host::draw(&mut encoder, &target.view(), &pipeline, &block, None);
+    target.copy(&mut encoder);
     queue.submit([encoder.finish()]);
-    readback
-        .slice(..)
-        .map_async(wgpu::MapMode::Read, |r| r.expect("the readback maps"));
-    device.poll(wgpu::PollType::wait_indefinitely())?;
-    let padded = readback.slice(..).get_mapped_range()?.to_vec();
-    let rgba: Vec<u8> = padded
-        .chunks_exact(row as usize)
-        .flat_map(|r| r[..(WIDTH * 4) as usize].to_vec())
-        .collect();
+    let rgba = target.read(&device, None)?;
 
     // The same picture from sdfc's CPU renderer, the test suite's oracle.
     let cpu = compiled.render(&options.device(Device::Cpu))?;

@@ -30,8 +30,8 @@ impl HandWritten {
 pub struct Measurement {
     /// The scene file.
     pub scene: String,
-    /// What was measured: `generated`, `naive`, a custom acceleration set, or the shader's
-    /// path.
+    /// What was measured: `generated`, `naive`, `generated LIST` for another acceleration
+    /// set (`--accel`'s words), or the shader's path.
     pub shader: String,
     /// The adapter (or CPU renderer) and backend.
     pub device: String,
@@ -93,7 +93,7 @@ pub fn label(accel: &sdfc_ir::Accel) -> String {
     } else if !accel.any() {
         "naive".into()
     } else {
-        format!("generated {accel:?}")
+        format!("generated {accel}")
     }
 }
 

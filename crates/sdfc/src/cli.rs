@@ -1,6 +1,7 @@
 //! The command-line interface, declared with clap.
 
 use clap::{Parser, Subcommand, ValueEnum};
+use sdfc_ir::Accel;
 
 /// sdfc compiles SDF scene files (RON) into ray-marching shaders.
 #[derive(Debug, Parser)]
@@ -153,6 +154,8 @@ pub enum Command {
         /// Window height in pixels.
         #[arg(long, default_value_t = 720)]
         height: u32,
+        #[command(flatten)]
+        accel: AccelArgs,
     },
     /// Measure frame time and steps per pixel; prints one JSON object per scene.
     Bench {
@@ -212,59 +215,21 @@ pub struct AccelArgs {
     #[arg(long, conflicts_with = "accel")]
     pub naive: bool,
     /// Accelerations to use, comma-separated: `bounds`, `clip`, `cone`, `relax` or
-    /// `relax=F`, `tetra`, `shadow`; or `all` or `none`. Default: `clip,tetra,shadow`.
-    #[arg(long, value_name = "LIST")]
-    pub accel: Option<String>,
+    /// `relax=F`, `tetra`, `shadow`; or `all` or `none`.
+    #[arg(long, value_name = "LIST", default_value_t = Accel::default())]
+    pub accel: Accel,
 }
 
 impl AccelArgs {
     /// The accelerations asked for.
-    pub fn resolve(&self) -> Result<sdfc_ir::Accel, String> {
+    pub fn get(&self) -> Accel {
         if self.naive {
-            return Ok(sdfc_ir::Accel::naive());
+            Accel::naive()
+        } else {
+            self.accel
         }
-        let Some(list) = &self.accel else {
-            return Ok(sdfc_ir::Accel::default());
-        };
-        let mut a = sdfc_ir::Accel::naive();
-        for word in list.split(',').map(str::trim).filter(|w| !w.is_empty()) {
-            match word {
-                "none" => a = sdfc_ir::Accel::naive(),
-                "all" => {
-                    a = sdfc_ir::Accel {
-                        bounds: true,
-                        cone: sdfc_ir::DEFAULT_CONE,
-                        relax: DEFAULT_RELAX,
-                        ..sdfc_ir::Accel::default()
-                    }
-                }
-                "bounds" => a.bounds = true,
-                "clip" => a.clip = true,
-                "cone" => a.cone = sdfc_ir::DEFAULT_CONE,
-                "tetra" => a.tetra = true,
-                "shadow" => a.shadow_exit = true,
-                "relax" => a.relax = DEFAULT_RELAX,
-                w => match w.strip_prefix("relax=").map(str::parse::<f32>) {
-                    Some(Ok(f)) if (1.0..=2.0).contains(&f) => a.relax = f,
-                    Some(_) => {
-                        return Err(format!(
-                            "--accel: `{w}`: the relaxation factor must be a number from 1 to 2"
-                        ));
-                    }
-                    None => {
-                        return Err(format!(
-                            "--accel: unknown acceleration `{w}`; expected bounds, clip, cone, relax, relax=F, tetra, shadow, all or none"
-                        ));
-                    }
-                },
-            }
-        }
-        Ok(a)
     }
 }
-
-/// The step factor `relax` means without a value.
-pub const DEFAULT_RELAX: f32 = 1.5;
 
 /// `--view`.
 #[derive(Debug, Clone, Copy, ValueEnum)]

@@ -23,13 +23,37 @@ impl From<sdfc::Error> for Failure {
 impl Failure {
     /// Prints the failure to standard error.
     pub fn report(&self) {
+        eprint!("{}", self.render());
+    }
+
+    /// The failure as [`Failure::report`] prints it, ending with a newline.
+    pub fn render(&self) -> String {
         match self {
             Failure::Sdfc(e) => match e.diagnostics() {
-                Some(d) => eprint!("{}", d.render(style())),
-                None => eprintln!("error: {e}"),
+                Some(d) => d.render(style()),
+                None => format!("error: {e}\n"),
             },
-            Failure::Plain(msg) => eprintln!("error: {msg}"),
+            Failure::Plain(msg) => format!("error: {msg}\n"),
         }
+    }
+
+    /// The first problem on one line: `line:col: message` for a scene's text, else the
+    /// first line of the message.
+    pub fn summary(&self) -> String {
+        let text = match self {
+            Failure::Sdfc(e) => match e.diagnostics() {
+                Some(d) => match d.list().first() {
+                    Some(first) => {
+                        let (line, col) = d.line_col(first);
+                        return format!("{line}:{col}: {}", first.message);
+                    }
+                    None => d.to_string(),
+                },
+                None => e.to_string(),
+            },
+            Failure::Plain(msg) => msg.clone(),
+        };
+        text.lines().next().unwrap_or_default().to_string()
     }
 }
 

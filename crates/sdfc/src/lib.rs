@@ -102,6 +102,8 @@
 
 #[cfg(feature = "render")]
 mod drawing;
+#[cfg(feature = "render")]
+pub mod host;
 mod report;
 
 use std::path::Path;
@@ -109,7 +111,7 @@ use std::path::Path;
 pub use report::{Diagnostics, Style};
 pub use sdfc_codegen::{Stage, Target};
 pub use sdfc_ir::{Accel, Camera};
-pub use sdfc_scene::{Diagnostic, ErrorKind, Span};
+pub use sdfc_scene::{Diagnostic, ErrorKind, LoadError, Span};
 
 #[cfg(feature = "render")]
 pub use drawing::{Device, Image, RenderError, RenderOptions, Uniforms, View};
@@ -157,24 +159,10 @@ impl Default for Options {
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {
-    /// The scene file could not be read (missing, a directory, no permission).
-    #[error("cannot read `{path}`: {source}")]
-    Io {
-        /// The path as given.
-        path: String,
-        /// The operating system's reason.
-        source: std::io::Error,
-    },
-    /// The scene file is larger than sdfc reads.
-    #[error("`{path}` is {size} bytes; scene files are limited to {limit} bytes")]
-    TooLarge {
-        /// The path as given.
-        path: String,
-        /// The file's size in bytes.
-        size: u64,
-        /// The largest size read.
-        limit: u64,
-    },
+    /// The scene file could not be read (missing, a directory, no permission) or is larger
+    /// than sdfc reads; never [`LoadError::Scene`], which is [`Error::Scene`].
+    #[error(transparent)]
+    Read(LoadError),
     /// The scene's text is wrong; every problem found, with spans.
     #[error("{0}")]
     Scene(Diagnostics),
@@ -201,15 +189,12 @@ impl Error {
 impl From<sdfc_scene::LoadError> for Error {
     fn from(e: sdfc_scene::LoadError) -> Error {
         match e {
-            sdfc_scene::LoadError::Io { path, source } => Error::Io { path, source },
-            sdfc_scene::LoadError::TooLarge { path, size, limit } => {
-                Error::TooLarge { path, size, limit }
-            }
             sdfc_scene::LoadError::Scene {
                 path,
                 source_text,
                 diagnostics,
             } => Error::Scene(Diagnostics::new(&path, &source_text, diagnostics)),
+            other => Error::Read(other),
         }
     }
 }

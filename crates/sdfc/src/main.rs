@@ -7,6 +7,8 @@ mod diagnostics;
 mod images;
 mod output;
 mod point;
+#[cfg(feature = "preview")]
+mod preview;
 mod progress;
 mod render;
 mod run;

@@ -56,7 +56,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             check,
             accel,
         } => {
-            let accel = accel.resolve().map_err(Failure::Plain)?;
+            let accel = accel.get();
             let options = sdfc::Options::new(target.into())
                 .stage(stage.into())
                 .accel(accel);
@@ -79,7 +79,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             check,
             accel,
         } => {
-            let accel = accel.resolve().map_err(Failure::Plain)?;
+            let accel = accel.get();
             let mut chosen: Vec<sdfc::Target> = vec![];
             for t in targets.into_iter().map(sdfc::Target::from) {
                 // `--targets wgsl,wgsl` asks for one file, not two reports of it.
@@ -196,7 +196,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             // Everything the flags can get wrong is checked before the (possibly slow) render.
             let times = render::times(time, time_range.as_deref(), fps, orbit, frames)?;
             let dest = crate::images::destination(&output, times.is_some())?;
-            let accel = accel.resolve().map_err(Failure::Plain)?;
+            let accel = accel.get();
             let program =
                 progress::stage("compiling the scene", None, || compile_with(&file, accel))?;
             let cam = render::camera(
@@ -262,7 +262,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             Ok(())
         }
         Command::Bench { files, width, height, frames, device, accel, shader, time } => {
-            let accel = accel.resolve().map_err(Failure::Plain)?;
+            let accel = accel.get();
             let shader = match &shader {
                 Some(path) => Some(crate::bench::HandWritten::read(path)?),
                 None => None,
@@ -276,7 +276,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             Ok(())
         }
         #[cfg(feature = "preview")]
-        Command::Preview { file, width, height } => sdfc_preview::run(&file, width, height).map_err(|e| Failure::Plain(e.to_string())),
+        Command::Preview { file, width, height, accel } => crate::preview::run(&file, width, height, accel.get()),
         #[cfg(not(feature = "preview"))]
         Command::Preview { .. } => Err(Failure::Plain("this sdfc was built without the `preview` feature; rebuild with default features, or use `sdfc render`".into())),
         Command::Tasks {

@@ -117,7 +117,10 @@ fn cameras_are_named_and_the_default_is_the_screenshot_camera() {
 #[test]
 fn bad_inputs_are_errors_not_panics() {
     let missing = Scene::load("/nonexistent/scene.ron").unwrap_err();
-    assert!(matches!(missing, Error::Io { .. }), "{missing:?}");
+    assert!(
+        matches!(missing, Error::Read(sdfc::LoadError::Io { .. })),
+        "{missing:?}"
+    );
     assert!(
         missing
             .to_string()
