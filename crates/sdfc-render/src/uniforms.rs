@@ -1,5 +1,9 @@
-//! The host interface's uniform block as bytes (docs/host-interface.md): 48 bytes, the same
-//! layout for WGSL and GLSL 4.50 (std140).
+//! The host interface's uniform block (docs/host-interface.md): 48 bytes, the same layout
+//! for WGSL and GLSL 4.50 (std140). [`Uniforms`] is the one definition; [`LAYOUT`] is its
+//! description, derived from it, against which `tests/host_interface.rs` checks the
+//! generated shaders of every target (through naga) and the documentation's table.
+
+use std::mem::offset_of;
 
 use crate::Request;
 
@@ -38,4 +42,117 @@ impl Uniforms {
     }
 }
 
-const _: () = assert!(std::mem::size_of::<Uniforms>() == 48);
+/// The type of one member of the block.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// A 32-bit float.
+    F32,
+    /// A 32-bit signed integer.
+    I32,
+    /// Two 32-bit floats.
+    Vec2F32,
+    /// Three 32-bit floats.
+    Vec3F32,
+}
+
+impl Kind {
+    /// Its size in bytes.
+    pub const fn size(self) -> usize {
+        match self {
+            Kind::F32 | Kind::I32 => 4,
+            Kind::Vec2F32 => 8,
+            Kind::Vec3F32 => 12,
+        }
+    }
+
+    /// Its name in GLSL (`vec3`).
+    pub fn glsl(self) -> &'static str {
+        match self {
+            Kind::F32 => "float",
+            Kind::I32 => "int",
+            Kind::Vec2F32 => "vec2",
+            Kind::Vec3F32 => "vec3",
+        }
+    }
+}
+
+/// One member of the block, as each shading language names it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Member {
+    /// The field of the WGSL struct `Uniforms`.
+    pub wgsl: &'static str,
+    /// The GLSL uniform (a member of the 4.50 block, a plain uniform in 3.30 and ES 3.00);
+    /// `None` for padding, which GLSL leaves to std140.
+    pub glsl: Option<&'static str>,
+    /// Its byte offset in the buffer.
+    pub offset: usize,
+    /// Its type.
+    pub kind: Kind,
+}
+
+/// [`Uniforms`] member by member, in memory order; the offsets are the Rust struct's own.
+pub const LAYOUT: [Member; 7] = [
+    member(
+        "resolution",
+        Some("u_resolution"),
+        offset_of!(Uniforms, resolution),
+        Kind::Vec2F32,
+    ),
+    member(
+        "time",
+        Some("u_time"),
+        offset_of!(Uniforms, time),
+        Kind::F32,
+    ),
+    member(
+        "view_mode",
+        Some("u_view_mode"),
+        offset_of!(Uniforms, view_mode),
+        Kind::I32,
+    ),
+    member(
+        "camera_position",
+        Some("u_camera_position"),
+        offset_of!(Uniforms, camera_position),
+        Kind::Vec3F32,
+    ),
+    member(
+        "fov_y",
+        Some("u_fov_y"),
+        offset_of!(Uniforms, fov_y),
+        Kind::F32,
+    ),
+    member(
+        "camera_target",
+        Some("u_camera_target"),
+        offset_of!(Uniforms, camera_target),
+        Kind::Vec3F32,
+    ),
+    member("_pad", None, offset_of!(Uniforms, pad), Kind::F32),
+];
+
+const fn member(
+    wgsl: &'static str,
+    glsl: Option<&'static str>,
+    offset: usize,
+    kind: Kind,
+) -> Member {
+    Member {
+        wgsl,
+        glsl,
+        offset,
+        kind,
+    }
+}
+
+// The members tile the struct with no gap and no overlap, so the table is the whole layout.
+const _: () = {
+    let mut end = 0;
+    let mut i = 0;
+    while i < LAYOUT.len() {
+        assert!(LAYOUT[i].offset == end);
+        end += LAYOUT[i].kind.size();
+        i += 1;
+    }
+    assert!(end == std::mem::size_of::<Uniforms>() && end == 48);
+};
