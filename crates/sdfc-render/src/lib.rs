@@ -7,6 +7,7 @@ pub mod compare;
 pub mod cpu;
 pub mod gpu;
 pub mod png;
+pub mod replace;
 pub mod uniforms;
 
 use sdfc_ir::Camera;

@@ -1,38 +1,26 @@
 //! PNG output, written through a temporary file so a failure leaves nothing half-written.
 
+use crate::replace::Replace;
 use crate::{Image, RenderError};
 
 /// Writes `image` as an RGBA PNG at `path`.
 pub fn write(image: &Image, path: &str) -> Result<(), RenderError> {
-    let target = std::path::Path::new(path);
-    let err = |reason: String| RenderError::Write {
+    let written = Replace::new(path).and_then(|r| {
+        image::save_buffer_with_format(
+            r.temp(),
+            &image.rgba,
+            image.width,
+            image.height,
+            image::ExtendedColorType::Rgba8,
+            image::ImageFormat::Png,
+        )
+        .map_err(|e| e.to_string())?;
+        r.commit()
+    });
+    written.map_err(|reason| RenderError::Write {
         path: path.to_string(),
         reason,
-    };
-    let dir = target
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(std::path::Path::new("."));
-    let name = target
-        .file_name()
-        .ok_or_else(|| err("not a file path".into()))?;
-    let tmp = dir.join(format!(".{}.sdfc-tmp.png", name.to_string_lossy()));
-    let saved = image::save_buffer_with_format(
-        &tmp,
-        &image.rgba,
-        image.width,
-        image.height,
-        image::ExtendedColorType::Rgba8,
-        image::ImageFormat::Png,
-    );
-    let result = saved
-        .map_err(|e| e.to_string())
-        .and_then(|_| std::fs::rename(&tmp, target).map_err(|e| e.to_string()));
-    if let Err(reason) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(err(reason));
-    }
-    Ok(())
+    })
 }
 
 /// Reads a PNG as RGBA8 (for golden-image tests).

@@ -6,6 +6,7 @@ use std::io::IsTerminal;
 
 use image::ImageEncoder;
 use sdfc_render::Image;
+use sdfc_render::replace::Replace;
 
 use crate::diagnostics::Failure;
 use crate::output;
@@ -206,43 +207,25 @@ impl Animation {
 /// A temporary file beside `path`, renamed onto it by `commit` and removed if dropped first.
 struct Temp {
     path: String,
-    tmp: std::path::PathBuf,
-    committed: bool,
+    replace: Replace,
 }
 
 impl Temp {
     /// The guard and the file to write.
     fn create(path: &str) -> Result<(Temp, File), Failure> {
-        let target = std::path::Path::new(path);
-        let dir = target
-            .parent()
-            .filter(|p| !p.as_os_str().is_empty())
-            .unwrap_or(std::path::Path::new("."));
-        let name = target
-            .file_name()
-            .ok_or_else(|| cannot(path, "not a file path".into()))?;
-        let tmp = dir.join(format!(".{}.sdfc-tmp", name.to_string_lossy()));
-        let file = std::fs::File::create(&tmp).map_err(|e| cannot(path, e.to_string()))?;
+        let replace = Replace::new(path).map_err(|e| cannot(path, e))?;
+        let file =
+            std::fs::File::create(replace.temp()).map_err(|e| cannot(path, e.to_string()))?;
         let guard = Temp {
             path: path.into(),
-            tmp,
-            committed: false,
+            replace,
         };
         Ok((guard, File::new(file)))
     }
 
-    fn commit(mut self) -> Result<String, Failure> {
-        std::fs::rename(&self.tmp, &self.path).map_err(|e| cannot(&self.path, e.to_string()))?;
-        self.committed = true;
-        Ok(self.path.clone())
-    }
-}
-
-impl Drop for Temp {
-    fn drop(&mut self) {
-        if !self.committed {
-            let _ = std::fs::remove_file(&self.tmp);
-        }
+    fn commit(self) -> Result<String, Failure> {
+        self.replace.commit().map_err(|e| cannot(&self.path, e))?;
+        Ok(self.path)
     }
 }
 

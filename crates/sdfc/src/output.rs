@@ -29,19 +29,6 @@ pub fn write_bytes(path: Option<&str>, bytes: &[u8]) -> Result<(), Failure> {
                 .map_err(|e| Failure::Plain(format!("cannot write to standard output: {e}")));
         }
     };
-    let target = std::path::Path::new(path);
-    let dir = target
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(std::path::Path::new("."));
-    let name = target
-        .file_name()
-        .ok_or_else(|| Failure::Plain(format!("cannot write `{path}`: not a file path")))?;
-    let tmp = dir.join(format!(".{}.sdfc-tmp", name.to_string_lossy()));
-    let result = std::fs::write(&tmp, bytes).and_then(|_| std::fs::rename(&tmp, target));
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(Failure::Plain(format!("cannot write `{path}`: {e}")));
-    }
-    Ok(())
+    sdfc_render::replace::Replace::write(path, bytes)
+        .map_err(|e| Failure::Plain(format!("cannot write `{path}`: {e}")))
 }
