@@ -44,7 +44,8 @@ pub fn item(toks: &[Token<'_>], facts: &Facts<'_>) -> Result<String, Failure> {
             "struct" => p.structure(i)?,
             "fn" => p.function(i)?,
             "const" => p.module_constant(i)?,
-            _ => return Err(p.unexpected(i, "`fn`, `struct` or `const`")),
+            "var" => p.module_variable(i)?,
+            _ => return Err(p.unexpected(i, "`fn`, `struct`, `const` or `var<private>`")),
         };
         out.push_str(&text);
         i = next;
@@ -255,6 +256,46 @@ impl<'t> Printer<'t, '_> {
             format!("const {ty} {name}{}", self.code(j, end + 1)?),
             end + 1,
         ))
+    }
+
+    /// `var<private> NAME: T = value;`: a plain GLSL global, one per invocation as in WGSL.
+    fn module_variable(&mut self, i: usize) -> Result<(String, usize), Failure> {
+        let space = self.expect(i + 1, "<")?;
+        let (space_name, close) = self.name(space)?;
+        if space_name != "private" {
+            return Err((
+                self.at(space),
+                format!("`var<{space_name}>` has no GLSL counterpart here (only `var<private>`)"),
+            ));
+        }
+        let (name, after) = self.name(self.expect(close, ">")?)?;
+        let mut j = self.sig(after);
+        let written = if self.toks[j].is(":") {
+            let (ty, next) = self.ty(j + 1)?;
+            j = next;
+            Some(ty)
+        } else {
+            None
+        };
+        let ty = match written.or_else(|| self.facts.typed.global(name)) {
+            Some(ty) => ty,
+            None => return Err((self.at(i), format!("cannot tell the type of `var {name}`"))),
+        };
+        let end = (j..self.toks.len())
+            .find(|&k| self.toks[k].is(";"))
+            .ok_or_else(|| self.unexpected(self.toks.len(), "`;`"))?;
+        let mut text = format!("{ty} {name}");
+        if self.toks[self.sig(j)].is(";") {
+            let zero = zero(&ty).ok_or_else(|| {
+                (
+                    self.at(i),
+                    format!("`var {name}` of type {ty} needs a value: write it"),
+                )
+            })?;
+            text.push_str(&format!(" = {zero}"));
+        }
+        text.push_str(&self.code(j, end + 1)?);
+        Ok((text, end + 1))
     }
 
     /// Statements and expressions in `start..end`, rewritten.

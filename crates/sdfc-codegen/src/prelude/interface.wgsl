@@ -14,6 +14,7 @@ const STEP_VIEW_SCALE: f32 = 1.0;
 const RELAX: f32 = 1.0;
 const PIXEL_CONE: f32 = 1.0;
 const SHADOW_DARK: f32 = 1.0;
+const SHADOW_EXIT: bool = false;
 
 fn sdf_scene(p: vec3<f32>) -> f32 {
     return 0.0;

@@ -279,6 +279,18 @@ mod tests {
     }
 
     #[test]
+    fn private_globals_become_plain_globals() {
+        check(
+            "var<private> COUNT: f32 = 0.0;\nvar<private> SEEN: i32;\n\nfn f() {\n    COUNT = COUNT + 1.0;\n}",
+            "float COUNT = 0.0;\nint SEEN = 0;\n\nvoid f() {\n    COUNT = COUNT + 1.0;\n}",
+        );
+        check_error(
+            "var<workgroup> SHARED: f32;",
+            "shaders/prelude.wgsl:4:5: item x: `var<workgroup>` has no GLSL counterpart here (only `var<private>`)",
+        );
+    }
+
+    #[test]
     fn structs_constants_and_comments_come_through() {
         check(
             "/// A pair.\nstruct Pair {\n    /// First.\n    a: f32,\n    b: vec2<f32>,\n}\n\n// Half of one.\nconst HALF: f32 = 0.5;",

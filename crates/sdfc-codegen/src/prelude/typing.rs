@@ -97,6 +97,16 @@ impl Typed {
         ))
     }
 
+    /// The GLSL type of the module-scope variable `name`, if naga typed one.
+    pub fn global(&self, name: &str) -> Option<String> {
+        let (_, g) = self
+            .module
+            .global_variables
+            .iter()
+            .find(|(_, g)| g.name.as_deref() == Some(name))?;
+        glsl_names::resolved(&self.module.types[g.ty].inner, &self.module.types).ok()
+    }
+
     /// The source offsets at which a float literal starts: naga gave these a float type, so
     /// an unsuffixed integer among them must be printed as a float, since GLSL ES converts no
     /// int to float.
