@@ -78,7 +78,7 @@ vec2 smooth_min(float a, float b, float k) {
 }
 
 // @item mod_f
-/// GLSL's mod: x - y * floor(x / y).
+/// mod(x, y) = x - y * floor(x / y), spelled out so every dialect agrees.
 float mod_f(float x, float y) {
     return x - y * floor(x / y);
 }

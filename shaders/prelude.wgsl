@@ -1,5 +1,5 @@
 // sdfc runtime prelude (WGSL). Each `// @item NAME` section is emitted only when the
-// generated code uses NAME, so shaders carry no dead code. Its twin is prelude.glsl.
+// generated code uses NAME, so shaders carry no dead code. prelude.glsl is derived from it.
 
 // @item Sample
 /// A distance with the surface that produced it.
@@ -76,7 +76,7 @@ fn smooth_min(a: f32, b: f32, k: f32) -> vec2<f32> {
 }
 
 // @item mod_f
-/// GLSL's mod: x - y * floor(x / y).
+/// mod(x, y) = x - y * floor(x / y), spelled out so every dialect agrees.
 fn mod_f(x: f32, y: f32) -> f32 {
     return x - y * floor(x / y);
 }
