@@ -68,8 +68,7 @@ pub fn lower(
         l.def(&name.value, tree)?;
     }
     let root = l.tree(&scene.root)?;
-    let mut program = l.program(root, path, name)?;
-    program.accel = options.accel;
+    let mut program = l.program(root, path, name, options.accel)?;
     if options.accel.bounds {
         passes::bvh::apply(&mut program);
     }
@@ -188,7 +187,13 @@ impl Lowerer<'_> {
         c.iter().map(|t| self.tree(t)).collect()
     }
 
-    fn program(mut self, root: N, path: &str, name: &str) -> Result<Program, Diagnostic> {
+    fn program(
+        mut self,
+        root: N,
+        path: &str,
+        name: &str,
+        accel: Accel,
+    ) -> Result<Program, Diagnostic> {
         let s = self.scene;
         let lights = self.lights();
         let cameras = self.cameras(root)?;
@@ -219,7 +224,7 @@ impl Lowerer<'_> {
             background,
             settings,
             origins: self.origins,
-            accel: Accel::naive(),
+            accel,
             clip: Aabb::infinite(),
             planes: vec![],
         })
