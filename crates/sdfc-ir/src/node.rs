@@ -113,97 +113,68 @@ pub enum Node {
     Def { def: u32, child: N },
 }
 
+/// The pattern of every node with one child, binding it to `$c`.
+macro_rules! one_child {
+    ($c:ident) => {
+        Node::Transform { child: $c, .. }
+            | Node::Scale { child: $c, .. }
+            | Node::Stretch { child: $c, .. }
+            | Node::Round { child: $c, .. }
+            | Node::Onion { child: $c, .. }
+            | Node::Repeat { child: $c, .. }
+            | Node::RepeatLimited { child: $c, .. }
+            | Node::Mirror { child: $c, .. }
+            | Node::Twist { child: $c, .. }
+            | Node::Taper { child: $c, .. }
+            | Node::Bend { child: $c, .. }
+            | Node::Corrected { child: $c, .. }
+            | Node::Bounded { child: $c, .. }
+            | Node::Paint { child: $c, .. }
+            | Node::Def { child: $c, .. }
+    };
+}
+
+/// The pattern of every node with a list of children, binding it to `$c`.
+macro_rules! many_children {
+    ($c:ident) => {
+        Node::Union($c)
+            | Node::Intersection($c)
+            | Node::Difference($c)
+            | Node::SmoothUnion { children: $c, .. }
+            | Node::SmoothIntersection { children: $c, .. }
+            | Node::SmoothDifference { children: $c, .. }
+    };
+}
+
 impl Node {
     /// The child nodes, in order.
     pub fn children(&self) -> Vec<N> {
         match self {
-            Node::Transform { child, .. }
-            | Node::Scale { child, .. }
-            | Node::Stretch { child, .. }
-            | Node::Round { child, .. }
-            | Node::Onion { child, .. }
-            | Node::Repeat { child, .. }
-            | Node::RepeatLimited { child, .. }
-            | Node::Mirror { child, .. }
-            | Node::Twist { child, .. }
-            | Node::Taper { child, .. }
-            | Node::Bend { child, .. }
-            | Node::Corrected { child, .. }
-            | Node::Bounded { child, .. }
-            | Node::Paint { child, .. }
-            | Node::Def { child, .. } => vec![*child],
-            Node::Union(c) | Node::Intersection(c) | Node::Difference(c) => c.clone(),
-            Node::SmoothUnion { children, .. }
-            | Node::SmoothIntersection { children, .. }
-            | Node::SmoothDifference { children, .. } => children.clone(),
+            one_child!(child) => vec![*child],
+            many_children!(c) => c.clone(),
             _ => vec![],
         }
     }
 
-    /// A short name for comments and listings.
-    pub fn name(&self) -> &'static str {
-        match self {
-            Node::Sphere { .. } => "sphere",
-            Node::Box { .. } => "box",
-            Node::CheapBox { .. } => "cheap box",
-            Node::RoundBox { .. } => "round box",
-            Node::Plane { .. } => "plane",
-            Node::Torus { .. } => "torus",
-            Node::Cylinder { .. } => "cylinder",
-            Node::Capsule { .. } => "capsule",
-            Node::Ellipsoid { .. } => "ellipsoid",
-            Node::Transform { .. } => "transform",
-            Node::Scale { .. } => "scale",
-            Node::Stretch { .. } => "stretch",
-            Node::Union(_) => "union",
-            Node::Intersection(_) => "intersection",
-            Node::Difference(_) => "difference",
-            Node::SmoothUnion { .. } => "smooth union",
-            Node::SmoothIntersection { .. } => "smooth intersection",
-            Node::SmoothDifference { .. } => "smooth difference",
-            Node::Round { .. } => "round",
-            Node::Onion { .. } => "onion",
-            Node::Repeat { .. } => "repeat",
-            Node::RepeatLimited { .. } => "limited repeat",
-            Node::Mirror { .. } => "mirror",
-            Node::Twist { .. } => "twist",
-            Node::Taper { .. } => "taper",
-            Node::Bend { .. } => "bend",
-            Node::Corrected { .. } => "warp correction",
-            Node::Bounded { .. } => "bounding box",
-            Node::Paint { .. } => "material",
-            Node::Def { .. } => "definition",
-        }
-    }
-}
-
-impl Node {
     /// The same node over other children (as many as [`Node::children`] returns).
     pub fn with_children(&self, kids: Vec<N>) -> Node {
         let mut node = self.clone();
         match &mut node {
-            Node::Transform { child, .. }
-            | Node::Scale { child, .. }
-            | Node::Stretch { child, .. }
-            | Node::Round { child, .. }
-            | Node::Onion { child, .. }
-            | Node::Repeat { child, .. }
-            | Node::RepeatLimited { child, .. }
-            | Node::Mirror { child, .. }
-            | Node::Twist { child, .. }
-            | Node::Taper { child, .. }
-            | Node::Bend { child, .. }
-            | Node::Corrected { child, .. }
-            | Node::Bounded { child, .. }
-            | Node::Paint { child, .. }
-            | Node::Def { child, .. } => *child = kids[0],
-            Node::Union(c) | Node::Intersection(c) | Node::Difference(c) => *c = kids,
-            Node::SmoothUnion { children, .. }
-            | Node::SmoothIntersection { children, .. }
-            | Node::SmoothDifference { children, .. } => *children = kids,
+            one_child!(child) => *child = kids[0],
+            many_children!(c) => *c = kids,
             _ => {}
         }
         node
+    }
+
+    /// The variant's name, for listings.
+    pub fn name(&self) -> String {
+        let shown = format!("{self:?}");
+        shown
+            .split([' ', '(', '{'])
+            .next()
+            .unwrap_or_default()
+            .to_string()
     }
 }
 

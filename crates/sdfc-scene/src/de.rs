@@ -591,83 +591,63 @@ impl<'de> de::SeqAccess<'de> for Seq<'_> {
     }
 }
 
-struct Fields<'a> {
-    fields: std::slice::Iter<'a, (Spanned<String>, Value)>,
+/// The key-value pairs of named fields (`(a: 1)`, keys `Spanned<String>`) or of a map
+/// (`{"a": 1}`, keys `Value`): one reader for both.
+struct Pairs<'a, K> {
+    pairs: std::slice::Iter<'a, (K, Value)>,
+    /// The value of the key just read.
     value: Option<&'a Value>,
 }
 
-impl<'a> Fields<'a> {
-    fn new(fields: &'a [(Spanned<String>, Value)]) -> Self {
-        Fields {
-            fields: fields.iter(),
+type Fields<'a> = Pairs<'a, Spanned<String>>;
+type Entries<'a> = Pairs<'a, Value>;
+
+impl<'a, K> Pairs<'a, K> {
+    fn new(pairs: &'a [(K, Value)]) -> Self {
+        Pairs {
+            pairs: pairs.iter(),
             value: None,
         }
     }
 }
 
-impl<'de> de::MapAccess<'de> for Fields<'_> {
+/// How a pair's key is read.
+trait Key {
+    fn read<'de, S: DeserializeSeed<'de>>(&self, seed: S) -> Result<S::Value, DeError>;
+}
+
+impl Key for Spanned<String> {
+    fn read<'de, S: DeserializeSeed<'de>>(&self, seed: S) -> Result<S::Value, DeError> {
+        seed.deserialize(Name(&self.value, self.span))
+    }
+}
+
+impl Key for Value {
+    fn read<'de, S: DeserializeSeed<'de>>(&self, seed: S) -> Result<S::Value, DeError> {
+        seed.deserialize(ValueDe(self))
+            .map_err(|e: DeError| e.at(self.span))
+    }
+}
+
+impl<'de, K: Key> de::MapAccess<'de> for Pairs<'_, K> {
     type Error = DeError;
 
-    fn next_key_seed<K: DeserializeSeed<'de>>(
+    fn next_key_seed<S: DeserializeSeed<'de>>(
         &mut self,
-        seed: K,
-    ) -> Result<Option<K::Value>, DeError> {
-        match self.fields.next() {
-            Some((k, v)) => {
-                self.value = Some(v);
-                seed.deserialize(Name(&k.value, k.span)).map(Some)
-            }
-            None => Ok(None),
-        }
+        seed: S,
+    ) -> Result<Option<S::Value>, DeError> {
+        let Some((k, v)) = self.pairs.next() else {
+            return Ok(None);
+        };
+        self.value = Some(v);
+        k.read(seed).map(Some)
     }
 
     fn next_value_seed<T: DeserializeSeed<'de>>(&mut self, seed: T) -> Result<T::Value, DeError> {
         let v = self
             .value
             .take()
-            .expect("serde asks for a value after its key");
-        seed.deserialize(ValueDe(v))
-            .map_err(|e: DeError| e.at(v.head_span()))
-    }
-}
-
-struct Entries<'a> {
-    entries: std::slice::Iter<'a, (Value, Value)>,
-    value: Option<&'a Value>,
-}
-
-impl<'a> Entries<'a> {
-    fn new(entries: &'a [(Value, Value)]) -> Self {
-        Entries {
-            entries: entries.iter(),
-            value: None,
-        }
-    }
-}
-
-impl<'de> de::MapAccess<'de> for Entries<'_> {
-    type Error = DeError;
-
-    fn next_key_seed<K: DeserializeSeed<'de>>(
-        &mut self,
-        seed: K,
-    ) -> Result<Option<K::Value>, DeError> {
-        match self.entries.next() {
-            Some((k, v)) => {
-                self.value = Some(v);
-                seed.deserialize(ValueDe(k))
-                    .map(Some)
-                    .map_err(|e: DeError| e.at(k.span))
-            }
-            None => Ok(None),
-        }
-    }
-
-    fn next_value_seed<T: DeserializeSeed<'de>>(&mut self, seed: T) -> Result<T::Value, DeError> {
-        let v = self
-            .value
-            .take()
-            .expect("serde asks for a value after its key");
+            .ok_or_else(|| DeError::schema("internal: a map value was asked for before its key"))?;
         seed.deserialize(ValueDe(v))
             .map_err(|e: DeError| e.at(v.head_span()))
     }
@@ -737,6 +717,23 @@ struct Payload<'a> {
 }
 
 impl Payload<'_> {
+    /// "`Name` `problem`", with the variant's fields shown as the way to write it.
+    fn fields_error(&self, problem: &str, fields: &[&str]) -> DeError {
+        DeError::located(
+            Diagnostic::new(
+                ErrorKind::Schema,
+                self.tag.span,
+                format!("`{}` {problem}", self.tag.value),
+            )
+            .with_label(format!(
+                "write `{}({}: ...)`",
+                self.tag.value,
+                fields.first().unwrap_or(&"field")
+            ))
+            .with_help(format!("its fields are {}", list(fields))),
+        )
+    }
+
     fn needs_args(&self, example: &str) -> DeError {
         DeError::located(
             Diagnostic::new(
@@ -813,32 +810,8 @@ impl<'de> de::VariantAccess<'de> for Payload<'_> {
         match self.body {
             Some(Body::Named(fs)) => visitor.visit_map(Fields::new(fs)),
             Some(Body::Tuple(items)) if items.is_empty() => visitor.visit_map(Fields::new(&[])),
-            Some(Body::Tuple(_)) => Err(DeError::located(
-                Diagnostic::new(
-                    ErrorKind::Schema,
-                    self.tag.span,
-                    format!("`{}` takes named fields", self.tag.value),
-                )
-                .with_label(format!(
-                    "write `{}({}: ...)`",
-                    self.tag.value,
-                    fields.first().unwrap_or(&"field")
-                ))
-                .with_help(format!("its fields are {}", list(fields))),
-            )),
-            None => Err(DeError::located(
-                Diagnostic::new(
-                    ErrorKind::Schema,
-                    self.tag.span,
-                    format!("`{}` needs its fields", self.tag.value),
-                )
-                .with_label(format!(
-                    "write `{}({}: ...)`",
-                    self.tag.value,
-                    fields.first().unwrap_or(&"field")
-                ))
-                .with_help(format!("its fields are {}", list(fields))),
-            )),
+            Some(Body::Tuple(_)) => Err(self.fields_error("takes named fields", fields)),
+            None => Err(self.fields_error("needs its fields", fields)),
         }
     }
 }

@@ -141,24 +141,20 @@ fn colours_are_from_0_to_1_and_intensity_makes_a_light_brighter() {
 
 #[test]
 fn a_material_that_measures_a_shape_painted_with_itself_is_an_error() {
-    // ../shared/repros/panic_bands_material_cycle.ron: every command panicked.
-    check(
-        r#"Scene(
-    defs: {"g": Material(name: "m", child: Sphere(radius: 1))},
-    root: Ref("g"),
-    materials: {"m": (texture: DistanceBands(to: "g"))},
-)"#,
-        &["4:50: material `m` measures definition `g`, which is painted with `m` itself"],
-    );
-    // Through a `Ref` to another definition.
-    check(
-        r#"Scene(
-    defs: {"inner": Material(name: "m", child: Sphere(radius: 1)), "g": Union([Ref("inner"), Box(half_size: 1)])},
-    root: Ref("g"),
-    materials: {"m": (texture: DistanceBands(to: "g"))},
-)"#,
-        &["4:50: material `m` measures definition `g`, which is painted with `m` itself"],
-    );
+    // ../shared/repros/panic_bands_material_cycle.ron: every command panicked. Directly,
+    // and through a `Ref` to another definition.
+    for defs in [
+        r#"{"g": Material(name: "m", child: Sphere(radius: 1))}"#,
+        r#"{"inner": Material(name: "m", child: Sphere(radius: 1)), "g": Union([Ref("inner"), Box(half_size: 1)])}"#,
+    ] {
+        let src = format!(
+            "Scene(\n    defs: {defs},\n    root: Ref(\"g\"),\n    materials: {{\"m\": (texture: DistanceBands(to: \"g\"))}},\n)"
+        );
+        check(
+            &src,
+            &["4:50: material `m` measures definition `g`, which is painted with `m` itself"],
+        );
+    }
     // Through another material's bands: one error for the one cycle.
     check(
         r#"Scene(

@@ -2,19 +2,22 @@
 
 use sdfc_scene::{ErrorKind, parse_str};
 
-/// Parses `src` and expects an error at `line:col` whose message contains `needle`.
-fn check_error(src: &str, line: usize, col: usize, needle: &str) {
-    let errs = parse_str(src).expect_err(src);
-    let d = &errs[0];
-    let (l, c) = d.span.line_col(src);
-    assert_eq!((l, c), (line, col), "wrong position for {src:?}: {d:?}");
-    let text = format!(
-        "{} {} {}",
-        d.message,
-        d.label.clone().unwrap_or_default(),
-        d.help.clone().unwrap_or_default()
-    );
-    assert!(text.contains(needle), "{text:?} lacks {needle:?}");
+/// Each case is a scene, where its first error is (`line:column`), and a part of that
+/// error's message, label or help. The tables keep one case a line (`rustfmt::skip`).
+fn check_errors(cases: &[(&str, &str, &str)]) {
+    for &(src, at, needle) in cases {
+        let errs = parse_str(src).expect_err(src);
+        let d = &errs[0];
+        let (l, c) = d.span.line_col(src);
+        assert_eq!(format!("{l}:{c}"), at, "wrong position for {src:?}: {d:?}");
+        let text = format!(
+            "{} {} {}",
+            d.message,
+            d.label.clone().unwrap_or_default(),
+            d.help.clone().unwrap_or_default()
+        );
+        assert!(text.contains(needle), "{text:?} lacks {needle:?}");
+    }
 }
 
 #[test]
@@ -64,202 +67,77 @@ fn minimal_scene_uses_documented_defaults() {
 }
 
 #[test]
+#[rustfmt::skip]
 fn syntax_errors() {
-    check_error("", 1, 1, "empty");
-    check_error("Scene(root: Sphere(radius: 1)", 1, 6, "never closed");
-    check_error("Scene(root: Sphere(radius: 1)))", 1, 31, "after the end");
-    check_error("Scene(root: Sphere(radius: 1),,)", 1, 31, "stray comma");
-    check_error(
-        "Scene(root: Sphere(radius: \"1))",
-        1,
-        28,
-        "unterminated string",
-    );
-    check_error("Scene(root: Sphere(radius: 1]))", 1, 29, "mismatched");
-    check_error(
-        "Scene(root: Sphere(radius @ 1))",
-        1,
-        27,
-        "unexpected character",
-    );
-    check_error(
-        "Scene(\n  root: Sphere(radius: NaN))",
-        2,
-        24,
-        "not a finite number",
-    );
-    check_error(
-        "Scene(root: Sphere(radius: -inf))",
-        1,
-        28,
-        "not a finite number",
-    );
+    check_errors(&[
+        ("", "1:1", "empty"),
+        ("Scene(root: Sphere(radius: 1)", "1:6", "never closed"),
+        ("Scene(root: Sphere(radius: 1)))", "1:31", "after the end"),
+        ("Scene(root: Sphere(radius: 1),,)", "1:31", "stray comma"),
+        ("Scene(root: Sphere(radius: \"1))", "1:28", "unterminated string"),
+        ("Scene(root: Sphere(radius: 1]))", "1:29", "mismatched"),
+        ("Scene(root: Sphere(radius @ 1))", "1:27", "unexpected character"),
+        ("Scene(\n  root: Sphere(radius: NaN))", "2:24", "not a finite number"),
+        ("Scene(root: Sphere(radius: -inf))", "1:28", "not a finite number"),
+    ]);
 }
 
 #[test]
+#[rustfmt::skip]
 fn schema_errors() {
-    check_error(
-        "Scene(root: Sphre(radius: 1))",
-        1,
-        13,
-        "did you mean `Sphere`",
-    );
-    check_error(
-        "Scene(root: Sphere(radiu: 1))",
-        1,
-        20,
-        "did you mean `radius`",
-    );
-    check_error("Scene(root: Sphere())", 1, 13, "missing field `radius`");
-    check_error(
-        "Scene(root: Sphere(radius: true))",
-        1,
-        28,
-        "expected a number",
-    );
-    check_error(
-        "Scene(root: Translate(by: (1, 2), child: Sphere(radius: 1)))",
-        1,
-        27,
-        "3 components",
-    );
-    check_error(
-        "Scene(rooot: Sphere(radius: 1))",
-        1,
-        7,
-        "did you mean `root`",
-    );
-    check_error(
-        "Scene(root: Sphere(radius: 1, radius: 2))",
-        1,
-        31,
-        "given twice",
-    );
-    check_error("Scene(root: Union(Sphere(radius: 1)))", 1, 19, "a list");
+    check_errors(&[
+        ("Scene(root: Sphre(radius: 1))", "1:13", "did you mean `Sphere`"),
+        ("Scene(root: Sphere(radiu: 1))", "1:20", "did you mean `radius`"),
+        ("Scene(root: Sphere())", "1:13", "missing field `radius`"),
+        ("Scene(root: Sphere(radius: true))", "1:28", "expected a number"),
+        ("Scene(root: Translate(by: (1, 2), child: Sphere(radius: 1)))", "1:27", "3 components"),
+        ("Scene(rooot: Sphere(radius: 1))", "1:7", "did you mean `root`"),
+        ("Scene(root: Sphere(radius: 1, radius: 2))", "1:31", "given twice"),
+        ("Scene(root: Union(Sphere(radius: 1)))", "1:19", "a list"),
+    ]);
 }
 
 #[test]
+#[rustfmt::skip]
 fn value_errors() {
-    check_error("Scene(root: Sphere(radius: -1))", 1, 28, "greater than 0");
-    check_error("Scene(root: Sphere(radius: 0))", 1, 28, "greater than 0");
-    check_error(
-        "Scene(root: SmoothUnion(k: -0.2, children: [Sphere(radius: 1)]))",
-        1,
-        28,
-        "0 or more",
-    );
-    check_error(
-        "Scene(root: Sphere(radius: 1e39))",
-        1,
-        28,
-        "32-bit float range",
-    );
-    check_error("Scene(root: Sphere(radius: 1e-40))", 1, 28, "too small");
-    check_error(
-        "Scene(root: Plane(normal: (0, 0, 0)))",
-        1,
-        27,
-        "non-zero length",
-    );
-    check_error("Scene(root: Union([]))", 1, 13, "at least one child");
-    check_error(
-        "Scene(root: Sphere(radius: 1), render: (max_steps: 0))",
-        1,
-        52,
-        "from 1 to",
-    );
-    check_error(
-        "Scene(root: Sphere(radius: 1), render: (max_steps: 1000000))",
-        1,
-        52,
-        "from 1 to",
-    );
-    check_error(
-        "Scene(root: Sphere(radius: 1), cameras: {\"a\": (position: (1, 2, 3), target: (1, 2, 3))})",
-        1,
-        77,
-        "looks at its own position",
-    );
-    check_error(
-        "Scene(root: Repeat(period: 0, child: Sphere(radius: 1)))",
-        1,
-        28,
-        "no axis",
-    );
+    check_errors(&[
+        ("Scene(root: Sphere(radius: -1))", "1:28", "greater than 0"),
+        ("Scene(root: Sphere(radius: 0))", "1:28", "greater than 0"),
+        ("Scene(root: SmoothUnion(k: -0.2, children: [Sphere(radius: 1)]))", "1:28", "0 or more"),
+        ("Scene(root: Sphere(radius: 1e39))", "1:28", "32-bit float range"),
+        ("Scene(root: Sphere(radius: 1e-40))", "1:28", "too small"),
+        ("Scene(root: Plane(normal: (0, 0, 0)))", "1:27", "non-zero length"),
+        ("Scene(root: Union([]))", "1:13", "at least one child"),
+        ("Scene(root: Sphere(radius: 1), render: (max_steps: 0))", "1:52", "from 1 to"),
+        ("Scene(root: Sphere(radius: 1), render: (max_steps: 1000000))", "1:52", "from 1 to"),
+        ("Scene(root: Sphere(radius: 1), cameras: {\"a\": (position: (1, 2, 3), target: (1, 2, 3))})", "1:77", "looks at its own position"),
+        ("Scene(root: Repeat(period: 0, child: Sphere(radius: 1)))", "1:28", "no axis"),
+    ]);
 }
 
 #[test]
+#[rustfmt::skip]
 fn expression_errors_point_inside_the_string() {
-    check_error(
-        "Scene(root: Sphere(radius: \"1 + sine(time)\"))",
-        1,
-        33,
-        "did you mean `sin`",
-    );
-    check_error(
-        "Scene(root: Sphere(radius: \"1 + (time\"))",
-        1,
-        33,
-        "unclosed `(`",
-    );
-    check_error(
-        "Scene(root: Sphere(radius: \"min(1)\"))",
-        1,
-        29,
-        "takes 2 arguments",
-    );
-    check_error(
-        "Scene(root: Sphere(radius: \"1 / (2 - 2)\"))",
-        1,
-        33,
-        "division by zero",
-    );
-    check_error(
-        "Scene(root: Sphere(radius: \"tme\"))",
-        1,
-        29,
-        "did you mean `time`",
-    );
-    check_error(
-        "Scene(root: Sphere(radius: \"2 - 3\"))",
-        1,
-        28,
-        "greater than 0",
-    );
+    check_errors(&[
+        ("Scene(root: Sphere(radius: \"1 + sine(time)\"))", "1:33", "did you mean `sin`"),
+        ("Scene(root: Sphere(radius: \"1 + (time\"))", "1:33", "unclosed `(`"),
+        ("Scene(root: Sphere(radius: \"min(1)\"))", "1:29", "takes 2 arguments"),
+        ("Scene(root: Sphere(radius: \"1 / (2 - 2)\"))", "1:33", "division by zero"),
+        ("Scene(root: Sphere(radius: \"tme\"))", "1:29", "did you mean `time`"),
+        ("Scene(root: Sphere(radius: \"2 - 3\"))", "1:28", "greater than 0"),
+    ]);
 }
 
 #[test]
+#[rustfmt::skip]
 fn reference_errors() {
-    check_error(
-        "Scene(root: Ref(\"objs\"), defs: {\"objects\": Sphere(radius: 1)})",
-        1,
-        17,
-        "did you mean `objects`",
-    );
-    check_error(
-        "Scene(defs: {\"a\": Ref(\"b\"), \"b\": Ref(\"a\")}, root: Ref(\"a\"))",
-        1,
-        38,
-        "refers to itself",
-    );
-    check_error(
-        "Scene(defs: {\"a\": Sphere(radius: 1), \"a\": Sphere(radius: 2)}, root: Ref(\"a\"))",
-        1,
-        38,
-        "defined twice",
-    );
-    check_error(
-        "Scene(root: Material(name: \"red\", child: Sphere(radius: 1)))",
-        1,
-        28,
-        "no material named `red`",
-    );
-    check_error(
-        "Scene(root: Sphere(radius: 1), camera: \"side\")",
-        1,
-        40,
-        "no camera named `side`",
-    );
+    check_errors(&[
+        ("Scene(root: Ref(\"objs\"), defs: {\"objects\": Sphere(radius: 1)})", "1:17", "did you mean `objects`"),
+        ("Scene(defs: {\"a\": Ref(\"b\"), \"b\": Ref(\"a\")}, root: Ref(\"a\"))", "1:38", "refers to itself"),
+        ("Scene(defs: {\"a\": Sphere(radius: 1), \"a\": Sphere(radius: 2)}, root: Ref(\"a\"))", "1:38", "defined twice"),
+        ("Scene(root: Material(name: \"red\", child: Sphere(radius: 1)))", "1:28", "no material named `red`"),
+        ("Scene(root: Sphere(radius: 1), camera: \"side\")", "1:40", "no camera named `side`"),
+    ]);
 }
 
 #[test]

@@ -48,11 +48,12 @@ fn light(l: &scene::Light) -> Light {
             intensity,
             shadow,
         ),
+        // The cone first: the soft edge depends on it.
         scene::Light::Spot {
-            position,
-            direction,
             angle,
             softness,
+            position,
+            direction,
             color,
             intensity,
             shadow,

@@ -2,6 +2,7 @@
 
 use serde::Deserialize;
 
+use super::defaults::*;
 use super::scalar::{Scalar, Vector};
 use crate::span::Spanned;
 
@@ -209,50 +210,4 @@ impl Default for Render {
             max_distance: max_distance(),
         }
     }
-}
-
-fn white() -> Vector {
-    Vector::constant(1.0, 1.0, 1.0)
-}
-fn black() -> Vector {
-    Vector::constant(0.0, 0.0, 0.0)
-}
-fn origin() -> Vector {
-    Vector::constant(0.0, 0.0, 0.0)
-}
-fn band_a() -> Vector {
-    Vector::constant(0.4, 1.0, 0.4)
-}
-fn band_b() -> Vector {
-    Vector::constant(0.4, 0.4, 1.0)
-}
-fn zero() -> Scalar {
-    Scalar::constant(0.0)
-}
-fn one() -> Scalar {
-    Scalar::constant(1.0)
-}
-fn five() -> Scalar {
-    Scalar::constant(5.0)
-}
-fn quarter() -> Scalar {
-    Scalar::constant(0.25)
-}
-fn ambient() -> Scalar {
-    Scalar::constant(0.1)
-}
-fn shininess() -> Scalar {
-    Scalar::constant(32.0)
-}
-fn fov() -> Scalar {
-    Scalar::constant(45.0)
-}
-fn steps() -> Spanned<u32> {
-    Spanned::new(800, Default::default())
-}
-fn epsilon() -> Scalar {
-    Scalar::constant(0.001)
-}
-fn max_distance() -> Scalar {
-    Scalar::constant(100.0)
 }

@@ -3,6 +3,7 @@
 // Scene values are read once per compile; boxing large variants would only add noise.
 #![allow(clippy::large_enum_variant)]
 
+mod defaults;
 mod look;
 mod node;
 mod scalar;

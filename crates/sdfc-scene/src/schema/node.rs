@@ -2,6 +2,7 @@
 
 use serde::Deserialize;
 
+use super::defaults::{one, up, zero};
 use super::scalar::{Scalar, Vector};
 use crate::span::Spanned;
 
@@ -237,18 +238,6 @@ pub enum Node {
     },
     /// The named definition from the scene's `defs`.
     Ref(Spanned<String>),
-}
-
-fn up() -> Vector {
-    Vector::constant(0.0, 1.0, 0.0)
-}
-
-fn zero() -> Scalar {
-    Scalar::constant(0.0)
-}
-
-fn one() -> Scalar {
-    Scalar::constant(1.0)
 }
 
 impl Node {
