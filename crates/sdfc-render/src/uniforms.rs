@@ -90,60 +90,37 @@ pub struct Member {
     pub kind: Kind,
 }
 
+/// One row of [`LAYOUT`] from the Rust field, whose offset it takes: WGSL names the member
+/// after the field and GLSL prefixes `u_`; padding has a WGSL name of its own and no GLSL one.
+macro_rules! member {
+    ($field:ident, $kind:ident) => {
+        Member {
+            wgsl: stringify!($field),
+            glsl: Some(concat!("u_", stringify!($field))),
+            offset: offset_of!(Uniforms, $field),
+            kind: Kind::$kind,
+        }
+    };
+    ($field:ident as padding $wgsl:literal, $kind:ident) => {
+        Member {
+            wgsl: $wgsl,
+            glsl: None,
+            offset: offset_of!(Uniforms, $field),
+            kind: Kind::$kind,
+        }
+    };
+}
+
 /// [`Uniforms`] member by member, in memory order; the offsets are the Rust struct's own.
 pub const LAYOUT: [Member; 7] = [
-    member(
-        "resolution",
-        Some("u_resolution"),
-        offset_of!(Uniforms, resolution),
-        Kind::Vec2F32,
-    ),
-    member(
-        "time",
-        Some("u_time"),
-        offset_of!(Uniforms, time),
-        Kind::F32,
-    ),
-    member(
-        "view_mode",
-        Some("u_view_mode"),
-        offset_of!(Uniforms, view_mode),
-        Kind::I32,
-    ),
-    member(
-        "camera_position",
-        Some("u_camera_position"),
-        offset_of!(Uniforms, camera_position),
-        Kind::Vec3F32,
-    ),
-    member(
-        "fov_y",
-        Some("u_fov_y"),
-        offset_of!(Uniforms, fov_y),
-        Kind::F32,
-    ),
-    member(
-        "camera_target",
-        Some("u_camera_target"),
-        offset_of!(Uniforms, camera_target),
-        Kind::Vec3F32,
-    ),
-    member("_pad", None, offset_of!(Uniforms, pad), Kind::F32),
+    member!(resolution, Vec2F32),
+    member!(time, F32),
+    member!(view_mode, I32),
+    member!(camera_position, Vec3F32),
+    member!(fov_y, F32),
+    member!(camera_target, Vec3F32),
+    member!(pad as padding "_pad", F32),
 ];
-
-const fn member(
-    wgsl: &'static str,
-    glsl: Option<&'static str>,
-    offset: usize,
-    kind: Kind,
-) -> Member {
-    Member {
-        wgsl,
-        glsl,
-        offset,
-        kind,
-    }
-}
 
 // The members tile the struct with no gap and no overlap, so the table is the whole layout.
 const _: () = {
