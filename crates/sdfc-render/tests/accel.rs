@@ -2,30 +2,12 @@
 //! shader renders the naive renderer's image within the GPU/CPU tolerance, pass by pass and
 //! all together, and takes fewer primary steps where the issue promises it.
 
-use sdfc_ir::{Accel, Program};
+mod common;
+
+use common::{program_with, request, scenes};
+use sdfc_ir::Accel;
 use sdfc_render::compare::{Difference, compare};
-use sdfc_render::{Request, View, cpu};
-
-const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../");
-
-fn program(scene: &str, accel: Accel) -> Program {
-    let loaded = sdfc_scene::load(&format!("{ROOT}{scene}")).unwrap();
-    sdfc_ir::compile_with(&loaded, accel).unwrap()
-}
-
-fn scenes() -> Vec<String> {
-    let mut out = vec![];
-    for dir in ["scenes", "scenes/appendix"] {
-        let mut names: Vec<String> = std::fs::read_dir(format!("{ROOT}{dir}"))
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-            .filter(|n| n.ends_with(".ron"))
-            .collect();
-        names.sort();
-        out.extend(names.into_iter().map(|n| format!("{dir}/{n}")));
-    }
-    out
-}
+use sdfc_render::{View, cpu};
 
 /// Each acceleration alone, and the default set.
 fn variants() -> Vec<(&'static str, Accel)> {
@@ -46,15 +28,9 @@ fn variants() -> Vec<(&'static str, Accel)> {
 
 /// Renders `scene` naive and with `accel` at 160x120; the difference and both mean steps.
 fn check(scene: &str, accel: Accel) -> (Difference, f64, f64) {
-    let naive = program(scene, Accel::naive());
-    let fast = program(scene, accel);
-    let req = Request {
-        width: 160,
-        height: 120,
-        camera: naive.cameras[naive.screenshot_camera].1,
-        time: 0.4,
-        view: View::Shaded,
-    };
+    let naive = program_with(scene, Accel::naive());
+    let fast = program_with(scene, accel);
+    let req = request(&naive, 160, 120, 0.4, View::Shaded);
     let a = cpu::render(&naive, &req);
     let b = cpu::render(&fast, &req);
     (compare(&a.rgba, &b.rgba), a.stats.mean, b.stats.mean)

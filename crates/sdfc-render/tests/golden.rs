@@ -6,9 +6,9 @@ mod common;
 
 use sdfc_render::compare::compare;
 use sdfc_render::gpu::{Gpu, ShaderPath};
-use sdfc_render::{Request, View, cpu, png};
+use sdfc_render::{View, cpu, png};
 
-const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../");
+use common::ROOT;
 
 #[test]
 fn six_tasks_match_their_golden_images() {
@@ -18,15 +18,8 @@ fn six_tasks_match_their_golden_images() {
         common::skip_without_gpu(gpu.as_ref().err().unwrap(), "the golden images");
     }
     for i in 1..=6 {
-        let loaded = sdfc_scene::load(&format!("{ROOT}scenes/task{i}.ron")).unwrap();
-        let p = sdfc_ir::compile(&loaded).unwrap();
-        let req = Request {
-            width: 160,
-            height: 120,
-            camera: p.cameras[p.screenshot_camera].1,
-            time: 0.0,
-            view: View::Shaded,
-        };
+        let p = common::program(&format!("scenes/task{i}.ron"));
+        let req = common::request(&p, 160, 120, 0.0, View::Shaded);
         let cpu_img = cpu::render(&p, &req);
         let path = format!("{ROOT}tests/golden/task{i}.png");
         if update {

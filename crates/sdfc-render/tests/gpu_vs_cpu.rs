@@ -4,40 +4,16 @@
 mod common;
 
 use glam::{Vec2, Vec3};
-use sdfc_ir::Program;
+use sdfc_ir::{Camera, Program};
 use sdfc_render::compare::compare;
-use sdfc_render::gpu::ShaderPath;
-use sdfc_render::{Request, View, cpu};
+use sdfc_render::gpu::{Gpu, ShaderPath};
+use sdfc_render::{Image, Request, View, cpu};
 
-const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../");
+use common::{ROOT, program, scenes};
 
-fn program(scene: &str) -> Program {
-    let loaded = sdfc_scene::load(&format!("{ROOT}{scene}")).unwrap();
-    sdfc_ir::compile(&loaded).unwrap()
-}
-
-fn scenes() -> Vec<String> {
-    let mut out = vec![];
-    for dir in ["scenes", "scenes/appendix"] {
-        let mut names: Vec<String> = std::fs::read_dir(format!("{ROOT}{dir}"))
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-            .filter(|n| n.ends_with(".ron"))
-            .collect();
-        names.sort();
-        out.extend(names.into_iter().map(|n| format!("{dir}/{n}")));
-    }
-    out
-}
-
+/// A picture of `p` from its screenshot camera, at the time every comparison here uses.
 fn request(p: &Program, width: u32, height: u32, view: View) -> Request {
-    Request {
-        width,
-        height,
-        camera: p.cameras[p.screenshot_camera].1,
-        time: 0.4,
-        view,
-    }
+    common::request(p, width, height, 0.4, view)
 }
 
 #[test]
@@ -98,6 +74,30 @@ fn odd_sizes_read_back_row_by_row() {
     }
 }
 
+/// A camera at `position` looking at `target` with a vertical field of view of `fov_degrees`.
+fn look(position: [f32; 3], target: [f32; 3], fov_degrees: f32) -> Camera {
+    Camera {
+        position,
+        target,
+        fov_y: fov_degrees.to_radians(),
+    }
+}
+
+/// The WGSL shader's shaded `width` x `height` picture of `p` from `camera` at time 0.
+fn shaded(gpu: &Gpu, p: &Program, camera: Camera, width: u32, height: u32) -> Image {
+    let req = Request {
+        width,
+        height,
+        camera,
+        time: 0.0,
+        view: View::Shaded,
+    };
+    gpu.prepare(p, ShaderPath::Wgsl)
+        .unwrap()
+        .render(&req)
+        .unwrap()
+}
+
 /// The analytic ray-box test for the unit cube.
 fn hits_unit_cube(ro: Vec3, rd: Vec3) -> bool {
     let inv = rd.recip();
@@ -107,6 +107,28 @@ fn hits_unit_cube(ro: Vec3, rd: Vec3) -> bool {
     let far = t0.max(t1).min_element();
     // A margin keeps pixels whose ray only grazes an edge out of the test.
     far > near.max(0.0) + 0.02
+}
+
+/// The pixels (x, y and ray direction) of a 160x120 picture from `camera` whose rays pass
+/// well inside the unit cube.
+fn cube_pixels(camera: &sdfc_ir::Camera) -> Vec<(usize, usize, Vec3)> {
+    let eye = Vec3::from(camera.position);
+    let mut out = vec![];
+    for y in 0..120 {
+        for x in 0..160 {
+            let rd = sdfc_render::camera::ray(
+                Vec2::new(x as f32 + 0.5, y as f32 + 0.5),
+                Vec2::new(160.0, 120.0),
+                eye,
+                Vec3::from(camera.target),
+                camera.fov_y,
+            );
+            if hits_unit_cube(eye, rd) {
+                out.push((x, y, rd));
+            }
+        }
+    }
+    out
 }
 
 #[test]
@@ -122,11 +144,7 @@ fn task1_cube_is_complete_at_oblique_views() {
         [0.1, 5.0, 0.2],
         [-2.5, -2.0, 3.5],
     ] {
-        let camera = sdfc_ir::Camera {
-            position: eye,
-            target: [0.0; 3],
-            fov_y: 45f32.to_radians(),
-        };
+        let camera = look(eye, [0.0; 3], 45.0);
         let req = Request {
             width: 160,
             height: 120,
@@ -135,25 +153,13 @@ fn task1_cube_is_complete_at_oblique_views() {
             view: View::Steps,
         };
         let steps = prepared.step_counts(&req).unwrap();
-        let (mut inside, mut missed) = (0, 0);
-        for y in 0..120 {
-            for x in 0..160 {
-                let rd = sdfc_render::camera::ray(
-                    Vec2::new(x as f32 + 0.5, y as f32 + 0.5),
-                    Vec2::new(160.0, 120.0),
-                    Vec3::from(eye),
-                    Vec3::ZERO,
-                    camera.fov_y,
-                );
-                if hits_unit_cube(Vec3::from(eye), rd) {
-                    inside += 1;
-                    // A ray that ran out of steps never reached the cube.
-                    if steps[y * 160 + x] >= p.settings.max_steps as f32 {
-                        missed += 1;
-                    }
-                }
-            }
-        }
+        let cube = cube_pixels(&camera);
+        let inside = cube.len();
+        // A ray that ran out of steps never reached the cube.
+        let missed = cube
+            .iter()
+            .filter(|&&(x, y, _)| steps[y * 160 + x] >= p.settings.max_steps as f32)
+            .count();
         assert!(
             inside > 500,
             "{eye:?}: the cube covers only {inside} pixels"
@@ -170,29 +176,18 @@ fn task1_cube_is_complete_at_oblique_views() {
             })
             .unwrap();
         let r = cpu::Renderer::new(&p, 0.0);
-        for y in 0..120 {
-            for x in 0..160 {
-                let rd = sdfc_render::camera::ray(
-                    Vec2::new(x as f32 + 0.5, y as f32 + 0.5),
-                    Vec2::new(160.0, 120.0),
-                    Vec3::from(eye),
-                    Vec3::ZERO,
-                    camera.fov_y,
-                );
-                if hits_unit_cube(Vec3::from(eye), rd) {
-                    let sky = r.background(rd);
-                    let i = (y * 160 + x) * 4;
-                    let px = Vec3::new(
-                        img.rgba[i] as f32,
-                        img.rgba[i + 1] as f32,
-                        img.rgba[i + 2] as f32,
-                    ) / 255.0;
-                    assert!(
-                        (px - sky).length() > 0.02,
-                        "{eye:?}: pixel {x},{y} shows the sky through the cube"
-                    );
-                }
-            }
+        for (x, y, rd) in cube {
+            let sky = r.background(rd);
+            let i = (y * 160 + x) * 4;
+            let px = Vec3::new(
+                img.rgba[i] as f32,
+                img.rgba[i + 1] as f32,
+                img.rgba[i + 2] as f32,
+            ) / 255.0;
+            assert!(
+                (px - sky).length() > 0.02,
+                "{eye:?}: pixel {x},{y} shows the sky through the cube"
+            );
         }
     }
 }
@@ -213,11 +208,7 @@ fn task3_plane_shows_bands_and_black_lines() {
     };
     let p = program("scenes/task3.ron");
     // Look straight down on the plane from above, away from the objects' tops.
-    let camera = sdfc_ir::Camera {
-        position: [0.0, 30.0, 0.1],
-        target: [0.0, -1.0, 0.0],
-        fov_y: 50f32.to_radians(),
-    };
+    let camera = look([0.0, 30.0, 0.1], [0.0, -1.0, 0.0], 50.0);
     let img = gpu
         .prepare(&p, ShaderPath::Wgsl)
         .unwrap()
@@ -267,11 +258,7 @@ fn task5_shadow_is_soft() {
         );
         let loaded = sdfc_scene::from_bytes("task5.ron", text.as_bytes()).unwrap();
         let p = sdfc_ir::compile(&loaded).unwrap();
-        let camera = sdfc_ir::Camera {
-            position: [-2.0, 14.0, -6.0],
-            target: [-3.0, -1.0, -6.0],
-            fov_y: 60f32.to_radians(),
-        };
+        let camera = look([-2.0, 14.0, -6.0], [-3.0, -1.0, -6.0], 60.0);
         let req = Request {
             width: 160,
             height: 160,
@@ -323,24 +310,9 @@ fn task6_rings_repeat_to_the_horizon() {
         return;
     };
     let p = program("scenes/task6.ron");
-    let camera = sdfc_ir::Camera {
-        position: [0.0, 6.0, 0.0],
-        target: [60.0, 3.0, 40.0],
-        fov_y: 50f32.to_radians(),
-    };
+    let camera = look([0.0, 6.0, 0.0], [60.0, 3.0, 40.0], 50.0);
     let (w, h) = (240u32, 120u32);
-    let req = Request {
-        width: w,
-        height: h,
-        camera,
-        time: 0.0,
-        view: View::Shaded,
-    };
-    let img = gpu
-        .prepare(&p, ShaderPath::Wgsl)
-        .unwrap()
-        .render(&req)
-        .unwrap();
+    let img = shaded(&gpu, &p, camera, w, h);
     let r = cpu::Renderer::new(&p, 0.0);
     // Rows whose rays dip just below the horizon still hit rings: marching reaches the far
     // field.
@@ -383,23 +355,8 @@ fn task6_rings_repeat_to_the_horizon() {
         "too few rows just below the horizon: {far_rows}"
     );
     // Seen from high above, rings and the gaps between them alternate across the whole image.
-    let top = sdfc_ir::Camera {
-        position: [0.0, 40.0, 0.01],
-        target: [0.0, 0.0, 0.0],
-        fov_y: 60f32.to_radians(),
-    };
-    let req = Request {
-        width: 200,
-        height: 200,
-        camera: top,
-        time: 0.0,
-        view: View::Shaded,
-    };
-    let img = gpu
-        .prepare(&p, ShaderPath::Wgsl)
-        .unwrap()
-        .render(&req)
-        .unwrap();
+    let top = look([0.0, 40.0, 0.01], [0.0, 0.0, 0.0], 60.0);
+    let img = shaded(&gpu, &p, top, 200, 200);
     for y in [50u32, 100, 150] {
         let ring: Vec<bool> = (0..200u32)
             .map(|x| {

@@ -9,9 +9,9 @@ mod common;
 use sdfc_ir::Accel;
 use sdfc_render::compare::{Difference, compare};
 use sdfc_render::gpu::{Gpu, ShaderPath};
-use sdfc_render::{Request, StepStats, View};
+use sdfc_render::{StepStats, View};
 
-const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../");
+use common::ROOT;
 
 /// One row per tick task: its scene and the hand-written shader that solves it.
 const TASKS: [(&str, &str); 6] = [
@@ -43,17 +43,10 @@ struct Row {
 /// Renders `scene` at its screenshot camera with the hand-written `shader` and with sdfc's
 /// WGSL (as compiled, and with every acceleration off).
 fn reference_vs_generated(gpu: &Gpu, scene: &str, shader: &str) -> Row {
-    let loaded = sdfc_scene::load(&format!("{ROOT}{scene}")).unwrap();
-    let p = sdfc_ir::compile(&loaded).unwrap();
+    let p = common::program(scene);
     let mut naive = p.clone();
     naive.accel = Accel::naive();
-    let req = Request {
-        width: 160,
-        height: 120,
-        camera: p.cameras[p.screenshot_camera].1,
-        time: 0.0,
-        view: View::Shaded,
-    };
+    let req = common::request(&p, 160, 120, 0.0, View::Shaded);
     let source = std::fs::read_to_string(format!("{ROOT}{shader}")).unwrap();
     let reference = gpu
         .prepare_wgsl(&source, shader)

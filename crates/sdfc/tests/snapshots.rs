@@ -1,30 +1,19 @@
 //! Every committed scene compiled for every target: snapshots of the exact text (reviewed and
 //! committed under tests/snapshots), and the GLSL dialects checked by Khronos glslangValidator.
 
-use sdfc_codegen::{Stage, Target};
+// The committed scenes, listed as every test over them lists them.
+#[path = "../../sdfc-render/tests/common/scenes.rs"]
+mod scenes;
 
-fn scenes() -> Vec<String> {
-    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../");
-    let mut out = vec![];
-    for dir in ["scenes", "scenes/appendix"] {
-        let mut names: Vec<String> = std::fs::read_dir(format!("{root}{dir}"))
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-            .filter(|n| n.ends_with(".ron"))
-            .collect();
-        names.sort();
-        out.extend(names.into_iter().map(|n| format!("{dir}/{n}")));
-    }
-    out
-}
+use scenes::{ROOT, scenes};
+use sdfc_codegen::{Stage, Target};
 
 fn compile(scene: &str, target: Target, stage: Stage) -> String {
     compile_with(scene, target, stage, sdfc_ir::Accel::default())
 }
 
 fn compile_with(scene: &str, target: Target, stage: Stage, accel: sdfc_ir::Accel) -> String {
-    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../");
-    let text = std::fs::read(format!("{root}{scene}")).unwrap();
+    let text = std::fs::read(format!("{ROOT}{scene}")).unwrap();
     let loaded = sdfc_scene::from_bytes(scene, &text).unwrap();
     let program = sdfc_ir::compile_with(&loaded, accel).unwrap();
     sdfc_codegen::generate(&program, target, stage).unwrap()

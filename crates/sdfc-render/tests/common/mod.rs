@@ -1,7 +1,38 @@
 //! What the GPU integration tests share. Each test binary uses part of it.
 #![allow(dead_code)]
 
+mod scenes;
+
+use sdfc_ir::{Accel, Program};
 use sdfc_render::gpu::Gpu;
+use sdfc_render::{Request, View};
+
+// Each test binary takes what it needs of these.
+#[allow(unused_imports)]
+pub use scenes::{ROOT, scenes};
+
+/// The committed scene at `path` (from the repository root), compiled with the default
+/// accelerations.
+pub fn program(path: &str) -> Program {
+    program_with(path, Accel::default())
+}
+
+/// The committed scene at `path`, compiled with `accel`.
+pub fn program_with(path: &str, accel: Accel) -> Program {
+    let loaded = sdfc_scene::load(&format!("{ROOT}{path}")).unwrap();
+    sdfc_ir::compile_with(&loaded, accel).unwrap()
+}
+
+/// A `width` x `height` picture of `p` from its screenshot camera at `time`.
+pub fn request(p: &Program, width: u32, height: u32, time: f32, view: View) -> Request {
+    Request {
+        width,
+        height,
+        camera: p.cameras[p.screenshot_camera].1,
+        time,
+        view,
+    }
+}
 
 /// The GPU (lavapipe in CI), or `None` where [`skip_without_gpu`] allows skipping `what`.
 pub fn gpu(what: &str) -> Option<Gpu> {
@@ -18,11 +49,19 @@ pub fn gpu(what: &str) -> Option<Gpu> {
 /// with `SDFC_ALLOW_NO_GPU=1`, and never under CI, where every GPU test runs on lavapipe; any
 /// other time it fails here.
 pub fn skip_without_gpu(error: &dyn std::fmt::Display, what: &str) {
+    skip_without(
+        error,
+        what,
+        "needs a GPU adapter (install mesa-vulkan-drivers for lavapipe)",
+    );
+}
+
+/// The same rule for any missing device: `what` may skip (saying why) only with
+/// `SDFC_ALLOW_NO_GPU=1` and outside CI; otherwise the test fails with `error` and `needs`,
+/// what would let it run.
+pub fn skip_without(error: &dyn std::fmt::Display, what: &str, needs: &str) {
     let allowed = std::env::var("SDFC_ALLOW_NO_GPU").is_ok_and(|v| v == "1")
         && std::env::var_os("CI").is_none();
-    assert!(
-        allowed,
-        "{error}: {what} needs a GPU adapter (install mesa-vulkan-drivers for lavapipe)"
-    );
+    assert!(allowed, "{error}: {what} {needs}");
     eprintln!("skipping {what}: {error}");
 }
