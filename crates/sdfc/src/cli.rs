@@ -184,6 +184,8 @@ pub enum Command {
         #[arg(long, default_value_t = 0.0)]
         time: f32,
     },
+    /// Write a watertight triangle mesh of the scene: .stl, .obj, .ply or .glb.
+    Mesh(crate::mesh::MeshArgs),
     /// Render the tick's six tasks: TaskN.png and "fragment_shader - TaskN.glsl" (GLSL 3.30).
     Tasks {
         /// Output folder.

@@ -1,10 +1,11 @@
-//! The `sdfc` command line: `check`, `compile`, `snapshot`, `eval`, `render`, `tasks`, `bench`
+//! The `sdfc` command line: `check`, `compile`, `snapshot`, `eval`, `render`, `mesh`, `tasks`, `bench`
 //! and `preview`.
 
 mod bench;
 mod cli;
 mod diagnostics;
 mod images;
+mod mesh;
 mod output;
 mod point;
 #[cfg(feature = "preview")]

@@ -279,6 +279,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
         Command::Preview { file, width, height, accel } => crate::preview::run(&file, width, height, accel.get()),
         #[cfg(not(feature = "preview"))]
         Command::Preview { .. } => Err(Failure::Plain("this sdfc was built without the `preview` feature; rebuild with default features, or use `sdfc render`".into())),
+        Command::Mesh(args) => crate::mesh::run(args),
         Command::Tasks {
             out,
             scenes,
