@@ -50,6 +50,43 @@ pub struct Sample {
     pub surface: Surface,
 }
 
+/// The prelude's `sample_union`: the nearer sample (`a` on ties).
+pub fn sample_union(a: Sample, b: Sample) -> Sample {
+    if b.d < a.d { b } else { a }
+}
+
+/// The prelude's `sample_intersection`: the farther sample (`a` on ties).
+pub fn sample_intersection(a: Sample, b: Sample) -> Sample {
+    if b.d > a.d { b } else { a }
+}
+
+/// The prelude's `sample_difference`: `a` with `b` cut away, the cut taking `b`'s surface.
+pub fn sample_difference(a: Sample, b: Sample) -> Sample {
+    if -b.d > a.d {
+        Sample {
+            d: -b.d,
+            surface: b.surface,
+        }
+    } else {
+        a
+    }
+}
+
+/// The prelude's `sample_smooth`: the smooth blend of two samples; `sa` and `sb` (±1) turn
+/// the smooth union into the smooth intersection and difference.
+pub fn sample_smooth(a: Sample, b: Sample, k: f32, sa: f32, sb: f32) -> Sample {
+    let (d, h) = smooth_union(sa * a.d, sb * b.d, k);
+    Sample {
+        d: sa * d,
+        surface: Surface::mix(b.surface, a.surface, h),
+    }
+}
+
+/// The prelude's `with_distance`: `s` with its distance replaced.
+pub fn with_distance(s: Sample, d: f32) -> Sample {
+    Sample { d, ..s }
+}
+
 impl<'a> Frame<'a> {
     /// Evaluates every expression of `program` at `time`.
     pub fn new(program: &'a Program, time: f32) -> Self {
@@ -356,33 +393,21 @@ impl<'a> Frame<'a> {
             Node::Union(c) => {
                 let mut best = self.sample_of(c[0], p, world, material);
                 for &c in &c[1..] {
-                    let s = self.sample_of(c, p, world, material);
-                    if s.d < best.d {
-                        best = s;
-                    }
+                    best = sample_union(best, self.sample_of(c, p, world, material));
                 }
                 best
             }
             Node::Intersection(c) => {
                 let mut best = self.sample_of(c[0], p, world, material);
                 for &c in &c[1..] {
-                    let s = self.sample_of(c, p, world, material);
-                    if s.d > best.d {
-                        best = s;
-                    }
+                    best = sample_intersection(best, self.sample_of(c, p, world, material));
                 }
                 best
             }
             Node::Difference(c) => {
                 let mut best = self.sample_of(c[0], p, world, material);
                 for &c in &c[1..] {
-                    let s = self.sample_of(c, p, world, material);
-                    if -s.d > best.d {
-                        best = Sample {
-                            d: -s.d,
-                            surface: s.surface,
-                        };
-                    }
+                    best = sample_difference(best, self.sample_of(c, p, world, material));
                 }
                 best
             }
@@ -398,11 +423,7 @@ impl<'a> Frame<'a> {
                 let mut acc = self.sample_of(children[0], p, world, material);
                 for &c in &children[1..] {
                     let b = self.sample_of(c, p, world, material);
-                    let (d, h) = smooth_union(sa * acc.d, sb * b.d, k);
-                    acc = Sample {
-                        d: sa * d,
-                        surface: Surface::mix(b.surface, acc.surface, h),
-                    };
+                    acc = sample_smooth(acc, b, k, sa, sb);
                 }
                 acc
             }
@@ -424,10 +445,7 @@ impl<'a> Frame<'a> {
                 }
                 let (q, child) = self.space(node, p).expect("non-leaf nodes map space");
                 let s = self.sample_of(child, q, world, material);
-                Sample {
-                    d: self.post(node, p, s.d),
-                    surface: s.surface,
-                }
+                with_distance(s, self.post(node, p, s.d))
             }
         }
     }

@@ -18,30 +18,13 @@ use sdfc_ir::eval::{self, Surface};
 use sdfc_ir::lipschitz::{Stretch, corrected};
 use sdfc_render::{camera, cpu};
 
-/// Prelude items with no pure-math twin to compare here, and why. Each is still covered
-/// where noted.
+/// Prelude items with no row here, and why: only a struct, a hook that returns nothing, or
+/// an item that calls the generated scene may be listed (`may_go_untwinned`). Each is still
+/// covered where noted.
 const NOT_TWINNED: &[(&str, &str)] = &[
-    ("Sample", "a struct, no formula"),
     (
-        "sample_union",
-        "its twin is inline in Frame::sample_of over the node graph (gpu_vs_cpu.rs)",
-    ),
-    (
-        "sample_intersection",
-        "its twin is inline in Frame::sample_of over the node graph (gpu_vs_cpu.rs)",
-    ),
-    (
-        "sample_difference",
-        "its twin is inline in Frame::sample_of over the node graph (gpu_vs_cpu.rs)",
-    ),
-    (
-        "sample_smooth",
-        "smooth_min (twinned below) plus a mix; the mix is inline in Frame::sample_of",
-    ),
-    ("with_distance", "a field update, no formula"),
-    (
-        "empty_span",
-        "a constant (1, 0); Renderer::span returns it inline when there is no span box",
+        "Sample",
+        "a struct, no formula (every sample_* row reads all its fields)",
     ),
     // The items below call the generated sdf_scene, scene_span, scene_planes,
     // scene_lights or scene_background, so they exist only inside a scene's shader; they
@@ -123,6 +106,78 @@ fn int(i: i32) -> f32 {
 
 fn bits(x: f32) -> i32 {
     x.to_bits() as i32
+}
+
+/// A sample from inputs k..k + 8: distance, albedo, ambient, diffuse, specular, shininess.
+fn sample(a: &[f32], k: usize) -> eval::Sample {
+    eval::Sample {
+        d: a[k],
+        surface: Surface {
+            albedo: v3(a, k + 1),
+            ambient: a[k + 4],
+            diffuse: a[k + 5],
+            specular: a[k + 6],
+            shininess: a[k + 7],
+        },
+    }
+}
+
+/// A sample's distance and albedo (the shader's `sd`).
+fn distance_albedo(s: eval::Sample) -> Vec<f32> {
+    let c = s.surface.albedo;
+    vec![s.d, c.x, c.y, c.z]
+}
+
+/// A sample's lighting coefficients (the shader's `sm`).
+fn coefficients(s: eval::Sample) -> Vec<f32> {
+    let c = s.surface;
+    vec![c.ambient, c.diffuse, c.specular, c.shininess]
+}
+
+/// Pairs of samples (16 inputs) at distances da and db: apart either way, tied, both
+/// inside, and one inside; each of distinct surfaces.
+fn sample_pairs() -> Vec<Vec<f32>> {
+    [
+        (0.5, 1.0),
+        (1.0, 0.5),
+        (0.7, 0.7),
+        (-0.2, -0.6),
+        (-0.3, 0.4),
+        (0.3, -0.4),
+        (1e4, -2e4),
+    ]
+    .into_iter()
+    .map(|(da, db)| {
+        vec![
+            da, 0.1, 0.2, 0.3, 0.1, 0.6, 0.3, 8.0, db, 0.9, 0.8, 0.7, 0.2, 0.5, 0.4, 32.0,
+        ]
+    })
+    .collect()
+}
+
+/// Sample pairs with a blend radius k and the signs sa, sb of the smooth union,
+/// intersection and difference (19 inputs).
+fn smooth_cases() -> Vec<Vec<f32>> {
+    sample_pairs()
+        .into_iter()
+        .flat_map(|pair| {
+            [0.0, 0.5, 2.0].into_iter().flat_map(move |k| {
+                let pair = pair.clone();
+                [(1.0, 1.0), (-1.0, -1.0), (-1.0, 1.0)]
+                    .map(move |(sa, sb)| [pair.clone(), vec![k, sa, sb]].concat())
+            })
+        })
+        .collect()
+}
+
+/// A scene of one plane: nothing but planes to march, so no span box.
+fn plane_only() -> sdfc_ir::Program {
+    let loaded = sdfc_scene::from_bytes(
+        "plane.ron",
+        b"Scene(root: Plane(normal: (0, 1, 0), offset: -1))",
+    )
+    .unwrap();
+    sdfc_ir::compile(&loaded).unwrap()
 }
 
 /// The point/extent cases every box-like primitive is tried on: inside, on a face, an edge
@@ -473,6 +528,102 @@ fn twins() -> Vec<Twin> {
             tol: FLOAT,
         },
         Twin {
+            item: "sample_union",
+            gpu: "sd(sample_union(smp(0), smp(8)))",
+            cpu: |a| distance_albedo(eval::sample_union(sample(a, 0), sample(a, 8))),
+            cases: sample_pairs(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "sample_union",
+            gpu: "sm(sample_union(smp(0), smp(8)))",
+            cpu: |a| coefficients(eval::sample_union(sample(a, 0), sample(a, 8))),
+            cases: sample_pairs(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "sample_intersection",
+            gpu: "sd(sample_intersection(smp(0), smp(8)))",
+            cpu: |a| distance_albedo(eval::sample_intersection(sample(a, 0), sample(a, 8))),
+            cases: sample_pairs(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "sample_intersection",
+            gpu: "sm(sample_intersection(smp(0), smp(8)))",
+            cpu: |a| coefficients(eval::sample_intersection(sample(a, 0), sample(a, 8))),
+            cases: sample_pairs(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "sample_difference",
+            gpu: "sd(sample_difference(smp(0), smp(8)))",
+            cpu: |a| distance_albedo(eval::sample_difference(sample(a, 0), sample(a, 8))),
+            cases: sample_pairs(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "sample_difference",
+            gpu: "sm(sample_difference(smp(0), smp(8)))",
+            cpu: |a| coefficients(eval::sample_difference(sample(a, 0), sample(a, 8))),
+            cases: sample_pairs(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "sample_smooth",
+            gpu: "sd(sample_smooth(smp(0), smp(8), f(16), f(17), f(18)))",
+            cpu: |a| {
+                let s = eval::sample_smooth(sample(a, 0), sample(a, 8), a[16], a[17], a[18]);
+                distance_albedo(s)
+            },
+            cases: smooth_cases(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "sample_smooth",
+            gpu: "sm(sample_smooth(smp(0), smp(8), f(16), f(17), f(18)))",
+            cpu: |a| {
+                let s = eval::sample_smooth(sample(a, 0), sample(a, 8), a[16], a[17], a[18]);
+                coefficients(s)
+            },
+            cases: smooth_cases(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "with_distance",
+            gpu: "sd(with_distance(smp(0), f(8)))",
+            cpu: |a| distance_albedo(eval::with_distance(sample(a, 0), a[8])),
+            cases: sample_pairs()
+                .into_iter()
+                .map(|c| c[..9].to_vec())
+                .collect(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "with_distance",
+            gpu: "sm(with_distance(smp(0), f(8)))",
+            cpu: |a| coefficients(eval::with_distance(sample(a, 0), a[8])),
+            cases: sample_pairs()
+                .into_iter()
+                .map(|c| c[..9].to_vec())
+                .collect(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "empty_span",
+            gpu: "o2(empty_span())",
+            cpu: |a| {
+                let program = plane_only();
+                let (t0, t1) = cpu::Renderer::new(&program, 0.0).span(v3(a, 0), v3(a, 3));
+                vec![t0, t1]
+            },
+            cases: vec![
+                vec![0.0, 2.0, 0.0, 0.0, -1.0, 0.0],
+                vec![3.0, 1.0, -2.0, 0.6, 0.8, 0.0],
+            ],
+            tol: FLOAT,
+        },
+        Twin {
             item: "distance_bands",
             gpu: "o3(distance_bands(f(0), v3(1), v3(4), f(7), f(8), f(9), v3(10)))",
             cpu: |a| {
@@ -768,7 +919,17 @@ fn shader(twin: &Twin, arity: usize, n: usize) -> String {
         twin.item,
         twin.gpu
     );
-    let prelude: String = items.iter().map(|i| i.text.as_str()).collect();
+    let mut prelude: String = items.iter().map(|i| i.text.as_str()).collect();
+    if items.iter().any(|i| i.name == "Sample") {
+        prelude.push_str(
+            "fn smp(k: u32) -> Sample {
+    return Sample(f(k), v3(k + 1u), f(k + 4u), f(k + 5u), f(k + 6u), f(k + 7u));
+}
+fn sd(s: Sample) -> vec4<f32> { return vec4<f32>(s.d, s.albedo); }
+fn sm(s: Sample) -> vec4<f32> { return vec4<f32>(s.ambient, s.diffuse, s.specular, s.shininess); }
+",
+        );
+    }
     format!(
         "const MAX_DISTANCE: f32 = {MAX_DISTANCE:?};
 const HIT_EPSILON: f32 = {HIT_EPSILON:?};
@@ -789,6 +950,8 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {{
     if (id.x >= {n}u) {{
         return;
     }}
+    // Keeps the input binding in the layout when the expression reads no input.
+    _ = twin_in[0];
     twin_base = id.x * {arity}u;
     twin_out[id.x] = {expr};
 }}
@@ -916,6 +1079,44 @@ fn every_twinned_prelude_item_agrees_with_its_cpu_twin_on_the_gpu() {
     );
 }
 
+/// The scene code's functions: an item that reaches one exists only inside a scene's shader.
+const SCENE_CODE: [&str; 6] = [
+    "sdf_scene",
+    "sample_scene",
+    "scene_span",
+    "scene_planes",
+    "scene_lights",
+    "scene_background",
+];
+
+/// Whether prelude item `name` may go without a row: a struct, a hook that returns nothing,
+/// or an item that calls the generated scene, directly or through other items.
+fn may_go_untwinned(name: &str) -> bool {
+    let items = prelude::items(Lang::Wgsl);
+    let forms: Vec<&Item> = items.iter().filter(|i| i.name == name).collect();
+    if forms
+        .iter()
+        .all(|i| i.text.contains(&format!("struct {name}")) || !i.text.contains("->"))
+    {
+        return true;
+    }
+    let mut seen: Vec<&str> = vec![];
+    let mut todo = vec![name];
+    while let Some(n) = todo.pop() {
+        if seen.contains(&n) {
+            continue;
+        }
+        seen.push(n);
+        for i in items.iter().filter(|i| i.name == n) {
+            if SCENE_CODE.iter().any(|s| i.uses.contains(*s)) {
+                return true;
+            }
+            todo.extend(i.uses.iter().map(String::as_str));
+        }
+    }
+    false
+}
+
 #[test]
 fn every_prelude_item_is_twinned_or_excused() {
     let twinned: Vec<&str> = twins().iter().map(|t| t.item).collect();
@@ -931,6 +1132,13 @@ fn every_prelude_item_is_twinned_or_excused() {
             "prelude item `{name}` has no twin check: add a row for it to twins() in \
              crates/sdfc-render/tests/prelude_twins.rs (its CPU twin on a table of inputs), \
              or add it to NOT_TWINNED with the reason"
+        );
+    }
+    for (name, why) in NOT_TWINNED {
+        assert!(
+            may_go_untwinned(name),
+            "`{name}` is excused ({why}) but is a pure function of its inputs: give it a row \
+             in twins()"
         );
     }
     for name in twinned.iter().chain(&excused) {
