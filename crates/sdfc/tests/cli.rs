@@ -482,20 +482,32 @@ fn acceleration_flags_change_the_shader_and_bad_ones_are_clear_errors() {
     assert_eq!(naive, compile(&["--accel", "none"]));
     let bvh = compile(&["--accel", "clip,bounds"]);
     assert!(bvh.contains("fn scene_span"));
+    // Every command that compiles a scene reads the flags the same way, the preview too.
+    let commands: [&[&str]; 4] = [
+        &["compile", "scenes/task1.ron", "--target", "wgsl"],
+        &["render", "scenes/task1.ron", "-o", "-"],
+        &["bench", "scenes/task1.ron"],
+        &["preview", "scenes/task1.ron"],
+    ];
     for (args, needle) in [
-        (vec!["--accel", "warp"], "unknown acceleration `warp`"),
+        (
+            vec!["--accel", "warp"],
+            "unknown acceleration `warp`; expected bounds, clip, cone, relax, relax=F, tetra, shadow, all or none",
+        ),
         (vec!["--accel", "relax=3"], "from 1 to 2"),
         (vec!["--naive", "--accel", "clip"], "cannot be used with"),
     ] {
-        let mut all = vec!["compile", "scenes/task1.ron", "--target", "wgsl"];
-        all.extend(args.iter());
-        let out = sdfc(&all, None);
-        assert_ne!(out.status.code(), Some(0), "{args:?}");
-        assert!(
-            String::from_utf8_lossy(&out.stderr).contains(needle),
-            "{args:?}: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        for command in commands {
+            let mut all = command.to_vec();
+            all.extend(args.iter());
+            let out = sdfc(&all, None);
+            assert_eq!(out.status.code(), Some(1), "{all:?}");
+            assert!(
+                String::from_utf8_lossy(&out.stderr).contains(needle),
+                "{all:?}: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+        }
     }
     let broken = scratch("broken.wgsl", b"fn fs_main( {");
     let out = sdfc(

@@ -192,76 +192,37 @@ mod tests {
         assert!(e.contains(needle), "`{list}`: {e}");
     }
 
+    /// The naive set with `change` made to it.
+    fn naive_with(change: impl FnOnce(&mut Accel)) -> Accel {
+        let mut a = Accel::naive();
+        change(&mut a);
+        a
+    }
+
     #[test]
     fn lists_read_as_sets() {
-        let naive = Accel::naive();
-        check("", naive);
-        check("none", naive);
+        check("", Accel::naive());
+        check("none", Accel::naive());
         check("clip,tetra,shadow", Accel::default());
         check(" clip , tetra,,shadow ", Accel::default());
-        check(
-            "bounds",
-            Accel {
-                bounds: true,
-                ..naive
-            },
-        );
-        check(
-            "cone",
-            Accel {
-                cone: DEFAULT_CONE,
-                ..naive
-            },
-        );
-        check(
-            "relax",
-            Accel {
-                relax: DEFAULT_RELAX,
-                ..naive
-            },
-        );
-        check(
-            "relax=1.25",
-            Accel {
-                relax: 1.25,
-                ..naive
-            },
-        );
-        check(
-            "relax=2",
-            Accel {
-                relax: 2.0,
-                ..naive
-            },
-        );
-        check(
-            "shadow",
-            Accel {
-                shadow_exit: true,
-                ..naive
-            },
-        );
+        check("bounds", naive_with(|a| a.bounds = true));
+        check("cone", naive_with(|a| a.cone = DEFAULT_CONE));
+        check("relax", naive_with(|a| a.relax = DEFAULT_RELAX));
+        check("relax=1.25", naive_with(|a| a.relax = 1.25));
+        check("relax=2", naive_with(|a| a.relax = 2.0));
+        check("shadow", naive_with(|a| a.shadow_exit = true));
         // `all` and `none` reset what came before; later words add to them.
-        check(
-            "clip,none,tetra",
-            Accel {
-                tetra: true,
-                ..naive
-            },
-        );
-        check("all", Accel::all());
+        check("clip,none,tetra", naive_with(|a| a.tetra = true));
         check("none,all", Accel::all());
-        check(
-            "all",
-            Accel {
-                bounds: true,
-                clip: true,
-                relax: DEFAULT_RELAX,
-                cone: DEFAULT_CONE,
-                tetra: true,
-                shadow_exit: true,
-            },
-        );
+        let every = Accel {
+            bounds: true,
+            clip: true,
+            relax: DEFAULT_RELAX,
+            cone: DEFAULT_CONE,
+            tetra: true,
+            shadow_exit: true,
+        };
+        check("all", every);
     }
 
     #[test]
@@ -299,10 +260,6 @@ mod tests {
             Accel::all().to_string(),
             "bounds,clip,cone,relax,tetra,shadow"
         );
-        let custom = Accel {
-            cone: 0.25,
-            ..Accel::naive()
-        };
-        assert_eq!(custom.to_string(), "cone=0.25");
+        assert_eq!(naive_with(|a| a.cone = 0.25).to_string(), "cone=0.25");
     }
 }

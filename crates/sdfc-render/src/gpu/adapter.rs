@@ -30,10 +30,19 @@ pub fn backends() -> Vec<wgpu::Backends> {
 
 /// The first success of `open` over [`backends`], or every backend's reason joined.
 pub fn first_backend<T>(
+    open: impl FnMut(wgpu::Backends) -> Result<T, RenderError>,
+) -> Result<T, RenderError> {
+    first_of(backends(), open)
+}
+
+/// The first success of `open` over `tries`: an error other than a missing adapter (a
+/// device or surface refused) if there was one, else every missing adapter's reason.
+fn first_of<T>(
+    tries: Vec<wgpu::Backends>,
     mut open: impl FnMut(wgpu::Backends) -> Result<T, RenderError>,
 ) -> Result<T, RenderError> {
     let mut why = vec![];
-    for backends in backends() {
+    for backends in tries {
         match open(backends) {
             Ok(t) => return Ok(t),
             Err(e) => why.push(e),
@@ -118,5 +127,41 @@ impl Core {
     /// The largest side of an image the device renders.
     pub fn max_side(&self) -> u32 {
         self.device.limits().max_texture_dimension_2d
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TRIES: [wgpu::Backends; 2] = [wgpu::Backends::PRIMARY, wgpu::Backends::GL];
+
+    /// What [`first_of`] gives when each try answers as `answers` says.
+    fn check(answers: [Result<u32, RenderError>; 2]) -> Result<u32, String> {
+        let mut answers = answers.into_iter();
+        first_of(TRIES.to_vec(), |_| answers.next().unwrap()).map_err(|e| e.to_string())
+    }
+
+    fn none(why: &str) -> Result<u32, RenderError> {
+        Err(RenderError::NoAdapter(why.into()))
+    }
+
+    #[test]
+    fn the_first_backend_that_opens_wins() {
+        assert_eq!(check([Ok(1), Ok(2)]), Ok(1));
+        assert_eq!(check([none("no Vulkan"), Ok(2)]), Ok(2));
+    }
+
+    #[test]
+    fn a_refusal_says_more_than_a_missing_adapter() {
+        let refused = Err(RenderError::Device("out of memory".into()));
+        assert_eq!(
+            check([refused, none("no GL")]),
+            Err("the GPU adapter could not open a device: out of memory".into())
+        );
+        assert_eq!(
+            check([none("no Vulkan"), none("no GL")]),
+            Err("no GPU adapter found: no Vulkan; no GL".into())
+        );
     }
 }
