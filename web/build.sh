@@ -19,7 +19,10 @@ if [ "$have" != "$want" ]; then
     exit 1
 fi
 
-"${CARGO:-cargo}" build -p sdfc-web --target wasm32-unknown-unknown --release --locked
+# Size over speed, for the download: a fifth smaller gzipped than the workspace's release
+# profile (docs/performance.md, "Browser"). Only this wasm build sees these settings.
+CARGO_PROFILE_RELEASE_LTO=true CARGO_PROFILE_RELEASE_CODEGEN_UNITS=1 CARGO_PROFILE_RELEASE_OPT_LEVEL=s \
+    "${CARGO:-cargo}" build -p sdfc-web --target wasm32-unknown-unknown --release --locked
 pkg="$target/sdfc-web-pkg"
 wasm-bindgen --target web --no-typescript --out-dir "$pkg" \
     "$target/wasm32-unknown-unknown/release/sdfc_web.wasm"

@@ -3,7 +3,8 @@
 //
 //   node web/e2e/browser.mjs PLAN.json OUT_DIR
 //
-// PLAN: {url, chromium, width, height, tasks: ["task1", ...], base, fixed, typed: {line, text}}.
+// PLAN: {url, chromium, width, height, tasks: ["task1", ...], renderers: ["webgl2", ...],
+//        base, fixed, typed: {line, text}}.
 // OUT_DIR receives one PNG per captured canvas and results.json with what the page showed.
 import { chromium } from "playwright-core";
 import { mkdtempSync, readFileSync, writeFileSync } from "node:fs";
@@ -31,7 +32,7 @@ const context = await chromium.launchPersistentContext(mkdtempSync(join(tmpdir()
     "--no-first-run",
   ],
 });
-const results = { console: [], tasks: {}, edit: {}, share: {} };
+const results = { console: [], tasks: {}, renderers: {}, edit: {}, share: {} };
 
 const b64url = (text) => Buffer.from(text, "utf8").toString("base64url");
 const size = `width=${plan.width}&height=${plan.height}`;
@@ -50,25 +51,28 @@ async function open(query) {
 }
 
 async function capture(page, name) {
-  const url = await page.evaluate(() => document.getElementById("view").toDataURL("image/png"));
+  const url = await page.evaluate(() => window.sdfcPlayground.capture());
   writeFileSync(join(out, `${name}.png`), Buffer.from(url.split(",")[1], "base64"));
+  results.renderers[name] = await page.evaluate(() => document.documentElement.dataset.renderer);
 }
 
 const stats = (page) => page.evaluate(() => ({ ...window.sdfcPlayground.state.stats }));
 const programs = (page) => page.evaluate(() => Number(document.documentElement.dataset.programs ?? 0));
 
 try {
-  // (a) every task embedded at the plan's size.
-  for (const task of plan.tasks) {
-    const page = await open(`?example=${task}&embed=1&${size}`);
-    await capture(page, task);
-    results.tasks[task] = await stats(page);
-    await page.close();
+  // (a) every task embedded at the plan's size, through each renderer.
+  for (const renderer of plan.renderers) {
+    for (const task of plan.tasks) {
+      const page = await open(`?example=${task}&embed=1&${size}&renderer=${renderer}`);
+      await capture(page, `${task}-${renderer}`);
+      results.tasks[`${task}-${renderer}`] = await stats(page);
+      await page.close();
+    }
   }
 
   // (b) a typed syntax error is listed at its LINE:COLUMN and the picture stays; (c) a fix
   // redraws it.
-  const page = await open(`?${size}&paused=1#ron=${b64url(plan.base)}`);
+  const page = await open(`?${size}&paused=1&renderer=webgl2#ron=${b64url(plan.base)}`);
   await capture(page, "before");
   await page.locator(".cm-content").click();
   await page.keyboard.press("Control+Home");

@@ -4,11 +4,13 @@
 //   #ron=<base64url>        opens the given text (#z=<base64url deflate-raw> from Share)
 //   &embed=1&width=W&height=H   only the canvas (#view) at W x H, screenshot camera, time 0
 //   &width=W&height=H&paused=1  the full page with a fixed-size view and time stopped at 0
+//   &renderer=webgpu            the WebGPU view of the `wgsl` output instead of WebGL2
 import init, { compile, version } from "sdfc-web-pkg";
 import { EXAMPLES } from "./examples.js";
 import { Orbit } from "./orbit.js";
 import { compressedFragment, textFromFragment } from "./share.js";
 import { WebGL2View } from "./webgl.js";
+import { createWebGPUView } from "./webgpu.js";
 import { createEditor } from "./editor.js";
 import { showReport, clearReport } from "./errors.js";
 import { bindCamera } from "./controls.js";
@@ -31,6 +33,8 @@ const state = {
   resolutionScale: 1,
   frames: 0,
   programs: 0,
+  // compileMs: text to GLSL ES in WebAssembly; linkMs: WebGL2's compile and link;
+  // editToFrameMs: first keystroke of an edit to its frame drawn, debounce included.
   stats: { compileMs: null, linkMs: null, editToFrameMs: null, fps: null },
 };
 
@@ -53,8 +57,11 @@ async function initialScene() {
   return { file: example.file, text: example.text };
 }
 
+let generation = 0;
+
 /** Compiles `text`; a failure is listed and underlined while the last good picture stays. */
-function rebuild(text, { resetCamera = false, editedAt = null } = {}) {
+async function rebuild(text, { resetCamera = false, editedAt = null } = {}) {
+  const mine = ++generation;
   const t0 = performance.now();
   let scene;
   try {
@@ -65,9 +72,14 @@ function rebuild(text, { resetCamera = false, editedAt = null } = {}) {
     root.dataset.state = "error";
     return false;
   }
-  const t1 = performance.now();
+  let t1;
   try {
-    view.setShaders(scene.shader("glsl300es", "vertex"), scene.shader("glsl300es", "fragment"));
+    const sources =
+      view.wants === "wgsl"
+        ? [scene.shader("wgsl", "fragment")]
+        : [scene.shader("glsl300es", "vertex"), scene.shader("glsl300es", "fragment")];
+    t1 = performance.now();
+    await view.setShaders(...sources);
   } catch (e) {
     // A shader the generator or WebGL2 rejects is a compiler bug, never the scene's fault.
     scene.free();
@@ -76,6 +88,11 @@ function rebuild(text, { resetCamera = false, editedAt = null } = {}) {
     return false;
   }
   const t2 = performance.now();
+  if (mine !== generation) {
+    // A later edit's compile is under way; this one's picture would be stale at once.
+    scene.free();
+    return false;
+  }
   state.scene?.free();
   state.scene = scene;
   state.text = text;
@@ -84,7 +101,7 @@ function rebuild(text, { resetCamera = false, editedAt = null } = {}) {
   clearReport(editor);
   state.stats.compileMs = t1 - t0;
   state.stats.linkMs = t2 - t1;
-  drawFrame(true);
+  await drawFrame(true);
   if (editedAt != null) state.stats.editToFrameMs = performance.now() - editedAt;
   root.dataset.programs = String(state.programs);
   root.dataset.state = "ok";
@@ -106,9 +123,24 @@ function resize() {
 function drawFrame(sync = false) {
   if (!state.scene) return;
   resize();
-  view.draw({ time: state.time, viewMode: state.viewMode, camera: state.orbit.camera() }, sync);
+  const done = view.draw({ time: state.time, viewMode: state.viewMode, camera: state.orbit.camera() }, sync);
   state.frames++;
   root.dataset.frames = String(state.frames);
+  return done;
+}
+
+/** The renderer the URL asks for; WebGL2 unless it says `webgpu`. WebGPU is opt-in, not
+ * chosen automatically, because no browser this project's tests can run draws with it
+ * (docs/web.md, "WebGPU"): an untested default would risk a blank view for everyone. */
+async function createView() {
+  const wanted = params.get("renderer") ?? "webgl2";
+  if (wanted === "webgl2") return new WebGL2View(canvas);
+  if (wanted === "webgpu") {
+    const gpu = await createWebGPUView(canvas);
+    if (!gpu) throw new Error("renderer=webgpu: this browser offers no WebGPU adapter");
+    return gpu;
+  }
+  throw new Error(`unknown renderer \`${wanted}\`: expected webgl2 or webgpu`);
 }
 
 let lastTick = null;
@@ -148,7 +180,8 @@ async function main() {
     canvas.style.width = `${fixedSize[0]}px`;
     canvas.style.height = `${fixedSize[1]}px`;
   }
-  view = new WebGL2View(canvas);
+  view = await createView();
+  root.dataset.renderer = view.kind;
   await init({ module_or_path: new URL("sdfc_web_bg.wasm", import.meta.url) });
   const initial = await initialScene();
   state.file = initial.file;
@@ -168,7 +201,7 @@ async function main() {
     ui = createUi({ state, canvas, editor, view, version: version(), load, share, redraw: () => drawFrame() });
     bindCamera(canvas, state, () => drawFrame());
   }
-  const ok = rebuild(initial.text, { resetCamera: true });
+  const ok = await rebuild(initial.text, { resetCamera: true });
   if (embed) {
     // The screenshot camera at time 0, drawn once: exactly what `sdfc render` draws. The
     // embed has no error list, so a scene that doesn't compile is the page's one message.
@@ -198,7 +231,16 @@ async function share() {
 window.sdfcPlayground = {
   state,
   text: () => (editor ? editor.state.doc.toString() : state.text),
+  /** The current picture as a PNG data URL, drawn in the same task (WebGPU's canvas is only
+   * readable so). */
+  capture: () => {
+    drawFrame();
+    return canvas.toDataURL("image/png");
+  },
   share,
 };
 
-main().catch((e) => fatal(`sdfc playground: ${e.message}`));
+main().catch((e) => {
+  console.error(e);
+  fatal(`sdfc playground: ${e.message}`);
+});

@@ -11,6 +11,7 @@ export class WebGL2View {
     const gl = canvas.getContext("webgl2", { preserveDrawingBuffer: true, antialias: false, alpha: false, depth: false });
     if (!gl) throw new Error("this browser has no WebGL2");
     this.kind = "WebGL2";
+    this.wants = "glsl300es";
     this.gl = gl;
     this.canvas = canvas;
     this.program = null;

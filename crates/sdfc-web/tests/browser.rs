@@ -50,6 +50,7 @@ fn run_session() -> Result<Session, String> {
         "width": WIDTH,
         "height": HEIGHT,
         "tasks": TASKS,
+        "renderers": ["webgl2"],
         "base": BASE,
         "typed": { "line": TYPED.0, "text": TYPED.1 },
         "fixed": FIXED,
@@ -127,12 +128,19 @@ fn scene_text(task: &str) -> String {
     std::fs::read_to_string(&path).unwrap()
 }
 
-#[test]
-fn each_task_example_embedded_matches_the_cpu_renderer() {
+/// Every task example, embedded and drawn by `renderer`, matches the CPU renderer.
+fn check_tasks(renderer: &str, kind: &str) {
     let Some(session) = session() else { return };
     for task in TASKS {
-        check_matches_cpu(session, task, &scene_text(task), None);
+        let name = format!("{task}-{renderer}");
+        assert_eq!(session.results["renderers"][&name], kind, "{name}");
+        check_matches_cpu(session, &name, &scene_text(task), None);
     }
+}
+
+#[test]
+fn each_task_example_embedded_in_webgl2_matches_the_cpu_renderer() {
+    check_tasks("webgl2", "WebGL2");
 }
 
 #[test]

@@ -43,9 +43,9 @@ fn diagnostics_carry_the_clis_line_column_and_an_editor_range() {
     check(
         "Scene(root: Sphere(radius: -1))",
         &[(
-            "scene.ron:1:27: `radius` must be greater than 0, found -1",
-            26,
-            28,
+            "scene.ron:1:28: `radius` must be greater than 0, found -1",
+            27,
+            29,
         )],
     );
 }
