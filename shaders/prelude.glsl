@@ -426,153 +426,74 @@ vec3 scene_normal(vec3 p) {
     );
 }
 
-// @item shadow_hard @full
-/// 1 if nothing lies between ro and maxt along rd, else 0.
-float shadow_hard(vec3 ro, vec3 rd, float maxt) {
-    float t = SHADOW_START;
-    for (int i = 0; i < SHADOW_STEPS; i = i + 1) {
-        if (t >= maxt) {
-            break;
-        }
-        float h = sdf_scene(ro + rd * t);
-        if (h < HIT_EPSILON) {
-            return 0.0;
-        }
-        t = t + h;
-    }
-    return 1.0;
+// @item count_shadow_step @uncounted
+/// The statistics hook: the step-statistics build counts each shadow-ray step here.
+void count_shadow_step() {
 }
 
-// @item shadow_hard @exit
-/// 1 if nothing lies between ro and maxt along rd, else 0.
-/// Stops where the ray leaves the scene's bound, beyond which nothing blocks the light;
-/// planes block it.
-float shadow_hard(vec3 ro, vec3 rd, float maxt) {
-    float t = SHADOW_START;
-    if (scene_planes(ro, rd) < maxt) {
-        return 0.0;
+// @item count_shadow_step @counted
+/// Step statistics: the shadow-ray steps this invocation took.
+float SHADOW_STEPS_TAKEN = 0.0;
+
+/// The statistics hook: counts one shadow-ray step.
+void count_shadow_step() {
+    SHADOW_STEPS_TAKEN = SHADOW_STEPS_TAKEN + 1.0;
+}
+
+// @item shadow_ray
+/// A hard shadow: all or nothing.
+const int SHADOW_HARD = 0;
+/// The lecture's soft shadow: the smallest k * h / t seen along the shadow ray.
+const int SHADOW_SOFT = 1;
+/// The 2018 soft shadow, which estimates the closest approach between samples.
+const int SHADOW_SOFT_IMPROVED = 2;
+
+/// How much of the light at maxt along rd reaches ro (0 = none), for a shadow of kind
+/// SHADOW_HARD, SHADOW_SOFT or SHADOW_SOFT_IMPROVED (sharpness k). Every call passes its
+/// kind as a constant and SHADOW_EXIT is one, so each call compiles to one plain loop.
+/// With SHADOW_EXIT (the fast lights), planes block the light, a soft shadow stops once
+/// fully dark, and a hard one stops where it leaves the scene's bound, beyond which nothing
+/// blocks the light. A soft one does not stop there: passing beside the bound, k * h / t
+/// still falls, and that is the penumbra.
+float shadow_ray(vec3 ro, vec3 rd, float maxt, float k, int kind) {
+    float end = maxt;
+    if (SHADOW_EXIT) {
+        if (scene_planes(ro, rd) < maxt) {
+            return 0.0;
+        }
+        if (kind == SHADOW_HARD) {
+            end = min(maxt, scene_span(ro, rd).y);
+        }
     }
-    float end = min(maxt, scene_span(ro, rd).y);
+    float res = 1.0;
+    float t = SHADOW_START;
+    float ph = 1e20;
     for (int i = 0; i < SHADOW_STEPS; i = i + 1) {
         if (t >= end) {
             break;
         }
+        count_shadow_step();
         float h = sdf_scene(ro + rd * t);
         if (h < HIT_EPSILON) {
             return 0.0;
         }
-        t = t + h;
-    }
-    return 1.0;
-}
-
-// @item shadow_soft @full
-/// The lecture's soft shadow: the smallest k * h / t seen along the shadow ray.
-float shadow_soft(vec3 ro, vec3 rd, float maxt, float k) {
-    float res = 1.0;
-    float t = SHADOW_START;
-    for (int i = 0; i < SHADOW_STEPS; i = i + 1) {
-        if (t >= maxt) {
-            break;
+        if (kind == SHADOW_SOFT) {
+            res = min(res, k * h / t);
+        } else if (kind == SHADOW_SOFT_IMPROVED) {
+            // The closest approach between this sample and the previous one, ph back, is
+            // put y back from here at distance d. Where the field grows fast (y > ph, as on
+            // a ray moving straight away from a surface or an edge) that point fell behind
+            // the previous sample at almost distance 0, which the samples contradict: a dark
+            // spot on a lit surface. Clamped to the previous sample, d >= ph there and
+            // t - y > 0.
+            float y = min(h * h / (2.0 * ph), ph);
+            float d = sqrt(max(h * h - y * y, 0.0));
+            res = min(res, k * d / (t - y));
+            ph = h;
         }
-        float h = sdf_scene(ro + rd * t);
-        if (h < HIT_EPSILON) {
+        if (SHADOW_EXIT && res < SHADOW_DARK) {
             return 0.0;
         }
-        res = min(res, k * h / t);
-        t = t + h;
-    }
-    return clamp(res, 0.0, 1.0);
-}
-
-// @item shadow_soft @exit
-/// The lecture's soft shadow: the smallest k * h / t seen along the shadow ray.
-/// Planes block it and it stops once fully dark. Unlike the hard shadow it does not stop
-/// where it leaves the scene's bound: passing beside the bound, k * h / t still falls, and
-/// that is the penumbra.
-float shadow_soft(vec3 ro, vec3 rd, float maxt, float k) {
-    float res = 1.0;
-    float t = SHADOW_START;
-    if (scene_planes(ro, rd) < maxt) {
-        return 0.0;
-    }
-    for (int i = 0; i < SHADOW_STEPS; i = i + 1) {
-        if (t >= maxt) {
-            break;
-        }
-        float h = sdf_scene(ro + rd * t);
-        if (h < HIT_EPSILON) {
-            return 0.0;
-        }
-        res = min(res, k * h / t);
-        if (res < SHADOW_DARK) {
-            return 0.0;
-        }
-        t = t + h;
-    }
-    return clamp(res, 0.0, 1.0);
-}
-
-// @item shadow_soft_improved @full
-/// The 2018 soft shadow, which estimates the closest approach between samples.
-float shadow_soft_improved(vec3 ro, vec3 rd, float maxt, float k) {
-    float res = 1.0;
-    float t = SHADOW_START;
-    float ph = 1e20;
-    for (int i = 0; i < SHADOW_STEPS; i = i + 1) {
-        if (t >= maxt) {
-            break;
-        }
-        float h = sdf_scene(ro + rd * t);
-        if (h < HIT_EPSILON) {
-            return 0.0;
-        }
-        // The closest approach between this sample and the previous one, ph back, is put
-        // y back from here at distance d. Where the field grows fast (y > ph, as on a ray
-        // moving straight away from a surface or an edge) that point fell behind the
-        // previous sample at almost distance 0, which the samples contradict: a dark spot
-        // on a lit surface. Clamped to the previous sample, d >= ph there and t - y > 0.
-        float y = min(h * h / (2.0 * ph), ph);
-        float d = sqrt(max(h * h - y * y, 0.0));
-        res = min(res, k * d / (t - y));
-        ph = h;
-        t = t + h;
-    }
-    return clamp(res, 0.0, 1.0);
-}
-
-// @item shadow_soft_improved @exit
-/// The 2018 soft shadow, which estimates the closest approach between samples.
-/// Planes block it and it stops once fully dark. Unlike the hard shadow it does not stop
-/// where it leaves the scene's bound: passing beside the bound, k * h / t still falls, and
-/// that is the penumbra.
-float shadow_soft_improved(vec3 ro, vec3 rd, float maxt, float k) {
-    float res = 1.0;
-    float t = SHADOW_START;
-    if (scene_planes(ro, rd) < maxt) {
-        return 0.0;
-    }
-    float ph = 1e20;
-    for (int i = 0; i < SHADOW_STEPS; i = i + 1) {
-        if (t >= maxt) {
-            break;
-        }
-        float h = sdf_scene(ro + rd * t);
-        if (h < HIT_EPSILON) {
-            return 0.0;
-        }
-        // The closest approach between this sample and the previous one, ph back, is put
-        // y back from here at distance d. Where the field grows fast (y > ph, as on a ray
-        // moving straight away from a surface or an edge) that point fell behind the
-        // previous sample at almost distance 0, which the samples contradict: a dark spot
-        // on a lit surface. Clamped to the previous sample, d >= ph there and t - y > 0.
-        float y = min(h * h / (2.0 * ph), ph);
-        float d = sqrt(max(h * h - y * y, 0.0));
-        res = min(res, k * d / (t - y));
-        if (res < SHADOW_DARK) {
-            return 0.0;
-        }
-        ph = h;
         t = t + h;
     }
     return clamp(res, 0.0, 1.0);

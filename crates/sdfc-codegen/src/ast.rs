@@ -2,6 +2,8 @@
 
 use sdfc_ir::expr::BinOp;
 
+use crate::prelude::Name;
+
 /// A value type.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Ty {
@@ -9,6 +11,8 @@ pub enum Ty {
     F32,
     /// 32-bit signed integer.
     I32,
+    /// A boolean.
+    Bool,
     /// Two floats.
     Vec2,
     /// Three floats.
@@ -24,6 +28,8 @@ pub enum Ex {
     F(f32),
     /// An integer literal.
     I(i32),
+    /// A boolean literal.
+    B(bool),
     /// A variable, parameter or constant.
     Var(String),
     /// The time uniform.
@@ -31,7 +37,7 @@ pub enum Ex {
     /// `vec3(x, y, z)`.
     Vec3(Box<[Ex; 3]>),
     /// A function call.
-    Call(String, Vec<Ex>),
+    Call(Callee, Vec<Ex>),
     /// Arithmetic.
     Bin(BinOp, Box<Ex>, Box<Ex>),
     /// Negation.
@@ -46,9 +52,19 @@ impl Ex {
         Ex::Var(name.into())
     }
 
-    /// A call.
-    pub fn call(name: impl Into<String>, args: Vec<Ex>) -> Ex {
-        Ex::Call(name.into(), args)
+    /// A call of a built-in function of the shading language.
+    pub fn call(name: &'static str, args: Vec<Ex>) -> Ex {
+        Ex::Call(Callee::Builtin(name), args)
+    }
+
+    /// A call of a prelude function.
+    pub fn prelude(name: Name, args: Vec<Ex>) -> Ex {
+        Ex::Call(Callee::Prelude(name), args)
+    }
+
+    /// A call of a function generated for the scene.
+    pub fn scene(name: impl Into<String>, args: Vec<Ex>) -> Ex {
+        Ex::Call(Callee::Scene(name.into()), args)
     }
 
     /// `vec3(x, y, z)`.
@@ -74,8 +90,19 @@ impl Ex {
 
     /// Whether this is a plain name or literal (safe to repeat without a `let`).
     pub fn is_atom(&self) -> bool {
-        matches!(self, Ex::F(_) | Ex::I(_) | Ex::Var(_) | Ex::Time)
+        matches!(self, Ex::F(_) | Ex::I(_) | Ex::B(_) | Ex::Var(_) | Ex::Time)
     }
+}
+
+/// The function a call calls.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Callee {
+    /// A built-in of the shading language (`min`, `length`), spelled per dialect.
+    Builtin(&'static str),
+    /// A prelude item.
+    Prelude(Name),
+    /// A function generated for the scene.
+    Scene(String),
 }
 
 /// A statement.

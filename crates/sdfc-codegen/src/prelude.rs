@@ -13,6 +13,10 @@ use std::sync::OnceLock;
 
 use crate::print::Lang;
 
+mod names;
+
+pub use names::{Name, ShadowKind, Variant};
+
 const WGSL: &str = include_str!("../../../shaders/prelude.wgsl");
 const GLSL: &str = include_str!("../../../shaders/prelude.glsl");
 
@@ -99,21 +103,12 @@ pub fn identifiers(code: &str) -> BTreeSet<&str> {
         .collect()
 }
 
-/// The variant tags an acceleration set selects: one of each pair.
-pub fn tags(accel: &sdfc_ir::Accel) -> [&'static str; 3] {
-    [
-        if accel.fast_march() { "fast" } else { "naive" },
-        if accel.tetra { "tetra" } else { "central" },
-        if accel.shadow_exit { "exit" } else { "full" },
-    ]
-}
-
 /// The items `code` needs, directly or through other items, in prelude order, taking the
-/// variant of each that `tags` selects.
-pub fn needed(lang: Lang, code: &str, tags: &[&str]) -> Vec<&'static Item> {
+/// form of each that `variants` selects.
+pub fn needed(lang: Lang, code: &str, variants: &[Variant]) -> Vec<&'static Item> {
     let all: Vec<&'static Item> = items(lang)
         .iter()
-        .filter(|i| i.tag.is_empty() || tags.contains(&i.tag.as_str()))
+        .filter(|i| i.tag.is_empty() || variants.iter().any(|v| v.tag() == i.tag))
         .collect();
     let mut want: BTreeSet<String> = identifiers(code).into_iter().map(String::from).collect();
     loop {
@@ -158,12 +153,15 @@ mod tests {
     }
 
     #[test]
-    fn tags_pick_one_variant_of_each_item() {
-        for accel in [sdfc_ir::Accel::naive(), sdfc_ir::Accel::default()] {
+    fn variants_pick_one_form_of_each_item() {
+        for (accel, counted) in [
+            (sdfc_ir::Accel::naive(), false),
+            (sdfc_ir::Accel::default(), true),
+        ] {
             let chosen = needed(
                 Lang::Wgsl,
-                "shade_pixel shadow_soft pixel_steps",
-                &tags(&accel),
+                "shade_pixel shadow_ray pixel_steps",
+                &Variant::select(&accel, counted),
             );
             let mut names: Vec<&str> = chosen.iter().map(|i| i.name.as_str()).collect();
             let all = names.len();
@@ -173,7 +171,8 @@ mod tests {
             for n in [
                 "march",
                 "scene_normal",
-                "shadow_soft",
+                "shadow_ray",
+                "count_shadow_step",
                 "shade_pixel",
                 "pixel_steps",
             ] {

@@ -2,7 +2,7 @@
 
 use sdfc_ir::expr::BinOp;
 
-use crate::ast::{Const, Ex, Function, St, Ty};
+use crate::ast::{Callee, Const, Ex, Function, St, Ty};
 
 /// A shading language family.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -65,10 +65,12 @@ fn ty(lang: Lang, t: Ty) -> &'static str {
     match (lang, t) {
         (Lang::Wgsl, Ty::F32) => "f32",
         (Lang::Wgsl, Ty::I32) => "i32",
+        (Lang::Wgsl, Ty::Bool) => "bool",
         (Lang::Wgsl, Ty::Vec2) => "vec2<f32>",
         (Lang::Wgsl, Ty::Vec3) => "vec3<f32>",
         (Lang::Glsl, Ty::F32) => "float",
         (Lang::Glsl, Ty::I32) => "int",
+        (Lang::Glsl, Ty::Bool) => "bool",
         (Lang::Glsl, Ty::Vec2) => "vec2",
         (Lang::Glsl, Ty::Vec3) => "vec3",
         (_, Ty::Sample) => "Sample",
@@ -91,6 +93,7 @@ pub fn expr(lang: Lang, e: &Ex) -> Result<String, NonFinite> {
     Ok(match e {
         Ex::F(v) => float(*v)?,
         Ex::I(v) => v.to_string(),
+        Ex::B(v) => v.to_string(),
         Ex::Var(n) => n.clone(),
         Ex::Time => match lang {
             Lang::Wgsl => "u.time".into(),
@@ -115,12 +118,17 @@ pub fn expr(lang: Lang, e: &Ex) -> Result<String, NonFinite> {
                 expr(lang, &c[2])?
             )
         }
-        Ex::Call(name, args) => {
+        Ex::Call(callee, args) => {
             let args: Vec<String> = args
                 .iter()
                 .map(|a| expr(lang, a))
                 .collect::<Result<_, _>>()?;
-            format!("{}({})", builtin(lang, name), args.join(", "))
+            let name = match callee {
+                Callee::Builtin(name) => builtin(lang, name),
+                Callee::Prelude(name) => name.as_str(),
+                Callee::Scene(name) => name,
+            };
+            format!("{name}({})", args.join(", "))
         }
         Ex::Bin(op, a, b) => {
             let p = prec(e);
@@ -323,7 +331,7 @@ mod tests {
 
     #[test]
     fn atan2_and_round_are_spelled_per_dialect() {
-        let call = |n: &str| Ex::call(n, vec![Ex::var("y"), Ex::var("x")]);
+        let call = |n: &'static str| Ex::call(n, vec![Ex::var("y"), Ex::var("x")]);
         assert_eq!(expr(Lang::Wgsl, &call("atan2")).unwrap(), "atan2(y, x)");
         assert_eq!(expr(Lang::Glsl, &call("atan2")).unwrap(), "atan(y, x)");
         let round = Ex::call("round", vec![Ex::var("x")]);

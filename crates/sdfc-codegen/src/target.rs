@@ -1,6 +1,6 @@
 //! Targets: how the scene code, the prelude and an entry point are assembled per language.
 
-use crate::prelude::{self, Phase};
+use crate::prelude::{self, Name, Phase};
 use crate::print::{self, Lang};
 use crate::scene::SceneCode;
 
@@ -82,7 +82,7 @@ pub struct ShadertoyCamera {
 
 /// The scene code and the prelude items it needs, in dependency order, for one language.
 /// `roots` names prelude items wanted beyond what the scene code calls.
-pub fn body(lang: Lang, code: &SceneCode, roots: &str) -> Result<String, print::NonFinite> {
+pub fn body(lang: Lang, code: &SceneCode, roots: &[Name]) -> Result<String, print::NonFinite> {
     let mut generated_early = String::new();
     for f in &code.early {
         generated_early.push_str(&print::function(lang, f)?);
@@ -93,8 +93,12 @@ pub fn body(lang: Lang, code: &SceneCode, roots: &str) -> Result<String, print::
         generated_late.push_str(&print::function(lang, f)?);
         generated_late.push('\n');
     }
-    let all_generated = format!("{generated_early}{generated_late} shade_pixel {roots}");
-    let items = prelude::needed(lang, &all_generated, &code.tags);
+    let mut all_generated = format!("{generated_early}{generated_late}");
+    for root in [Name::ShadePixel].iter().chain(roots) {
+        all_generated.push(' ');
+        all_generated.push_str(root.as_str());
+    }
+    let items = prelude::needed(lang, &all_generated, &code.variants);
     let section = |phase: Phase| {
         let mut s = String::new();
         for i in items.iter().filter(|i| i.phase == phase) {
@@ -154,19 +158,13 @@ fn fs_main(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
 /// The step-statistics entry point appended by [`crate::generate_with_steps`].
 pub const WGSL_STEPS_ENTRY: &str = "
 // Step statistics for an Rg32Float target: the primary ray's steps in red, and in green the
-// steps of the shadow rays that shading the pixel traced.
+// steps of the shadow rays that shading the pixel traced (prelude item count_shadow_step).
 @fragment
 fn fs_steps(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
     let steps = pixel_steps(frag.xy, u.resolution, u.camera_position, u.camera_target, u.fov_y);
     let colour = shade_pixel(frag.xy, u.resolution, u.camera_position, u.camera_target, u.fov_y, 0);
     return vec4<f32>(steps, SHADOW_STEPS_TAKEN, colour.a - 1.0, 1.0);
 }
-";
-
-/// The counter of shadow-ray steps in the step-statistics module.
-pub const WGSL_SHADOW_COUNTER: &str = "
-// Step statistics: shadow-ray field evaluations of this invocation.
-var<private> SHADOW_STEPS_TAKEN: f32 = 0.0;
 ";
 
 /// The GLSL 4.50 uniform block: the same fields and layout as WGSL's.

@@ -35,15 +35,11 @@ const NOT_TWINNED: &[(&str, &str)] = &[
     ),
     ("scene_normal", "calls the generated scene (gpu_vs_cpu.rs)"),
     (
-        "shadow_hard",
-        "calls the generated scene (shadows.rs, gpu_vs_cpu.rs)",
+        "count_shadow_step",
+        "the step-statistics hook, called by shadow_ray (gpu_vs_cpu.rs step counts)",
     ),
     (
-        "shadow_soft",
-        "calls the generated scene (shadows.rs, gpu_vs_cpu.rs)",
-    ),
-    (
-        "shadow_soft_improved",
+        "shadow_ray",
         "calls the generated scene (shadows.rs, gpu_vs_cpu.rs)",
     ),
     ("shade_pixel", "calls the generated scene (gpu_vs_cpu.rs)"),

@@ -120,7 +120,7 @@ fn no_unused_prelude_items_are_emitted() {
     let text = compile("scenes/task1.ron", Target::Wgsl, Stage::Fragment);
     for absent in [
         "sd_torus",
-        "shadow_soft",
+        "shadow_ray",
         "distance_bands",
         "warp_bound",
         "sample_smooth",
@@ -128,7 +128,7 @@ fn no_unused_prelude_items_are_emitted() {
         assert!(!text.contains(absent), "task 1 carries unused `{absent}`");
     }
     let t5 = compile("scenes/task5.ron", Target::Wgsl, Stage::Fragment);
-    assert!(t5.contains("shadow_soft(") && t5.contains("sd_torus(p.xzy"));
+    assert!(t5.contains("8.0, SHADOW_SOFT)") && t5.contains("sd_torus(p.xzy"));
 }
 
 #[test]

@@ -1,0 +1,259 @@
+//! Typed references to prelude items: the generator names what it calls by these, and a test
+//! checks every one against the `// @item` names and `@tag`s of both preludes.
+
+use sdfc_ir::Accel;
+
+/// Declares [`Name`] from `Variant = "item_name"` rows, with the list of all of them.
+macro_rules! names {
+    ($($(#[$doc:meta])* $variant:ident = $text:literal,)*) => {
+        /// A prelude item the generated code refers to.
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub enum Name {
+            $($(#[$doc])* $variant,)*
+        }
+
+        impl Name {
+            /// Every name, in prelude order.
+            pub const ALL: &[Name] = &[$(Name::$variant,)*];
+
+            /// The item's name in the prelude and in shader source.
+            pub fn as_str(self) -> &'static str {
+                match self {
+                    $(Name::$variant => $text,)*
+                }
+            }
+        }
+    };
+}
+
+names! {
+    /// The `Sample` struct and its constructor.
+    Sample = "Sample",
+    /// Sphere of radius r.
+    SdSphere = "sd_sphere",
+    /// Exact box of half-extents h.
+    SdBox = "sd_box",
+    /// The cheap (non-Euclidean) box.
+    SdCheapBox = "sd_cheap_box",
+    /// Box with rounded edges.
+    SdRoundBox = "sd_round_box",
+    /// Plane with normal n at offset d.
+    SdPlane = "sd_plane",
+    /// Torus around y.
+    SdTorus = "sd_torus",
+    /// Capped cylinder along y.
+    SdCylinder = "sd_cylinder",
+    /// Capsule along y.
+    SdCapsule = "sd_capsule",
+    /// Ellipsoid bound.
+    SdEllipsoid = "sd_ellipsoid",
+    /// Polynomial smooth minimum and its blend factor.
+    SmoothMin = "smooth_min",
+    /// GLSL-style modulo.
+    ModF = "mod_f",
+    /// Infinite repetition along one axis.
+    RepeatAxis = "repeat_axis",
+    /// Limited repetition along one axis.
+    RepeatLimitedAxis = "repeat_limited_axis",
+    /// The neighbouring cell's coordinate for infinite repetition.
+    RepeatNear = "repeat_near",
+    /// The neighbouring cell's coordinate for limited repetition.
+    RepeatLimitedNear = "repeat_limited_near",
+    /// The nearer of two cell points.
+    NearerPoint = "nearer_point",
+    /// 2-D rotation.
+    Rotate2d = "rotate_2d",
+    /// A corrected warp's distance bound.
+    WarpBound = "warp_bound",
+    /// Union of two samples.
+    SampleUnion = "sample_union",
+    /// Intersection of two samples.
+    SampleIntersection = "sample_intersection",
+    /// Difference of two samples.
+    SampleDifference = "sample_difference",
+    /// Smooth operations on samples.
+    SampleSmooth = "sample_smooth",
+    /// A sample with its distance replaced.
+    WithDistance = "with_distance",
+    /// The distance-bands texture.
+    DistanceBands = "distance_bands",
+    /// The checker texture.
+    Checker = "checker",
+    /// The sky background.
+    Sky = "sky",
+    /// The part of a ray inside a box.
+    BoxSpan = "box_span",
+    /// The span of a scene with no bound.
+    EmptySpan = "empty_span",
+    /// The nearer of a running hit and a plane's hit.
+    PlaneHit = "plane_hit",
+    /// The statistics hook counting shadow-ray steps.
+    CountShadowStep = "count_shadow_step",
+    /// The shadow ray of every kind.
+    ShadowRay = "shadow_ray",
+    /// Diffuse plus Blinn-Phong specular.
+    BlinnPhong = "blinn_phong",
+    /// A spot light's cone.
+    SpotCone = "spot_cone",
+    /// The per-pixel entry.
+    ShadePixel = "shade_pixel",
+    /// The primary ray's step count.
+    PixelSteps = "pixel_steps",
+}
+
+/// A prelude item's form where it has several (`// @item NAME @TAG`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Variant {
+    /// Plain sphere tracing.
+    Naive,
+    /// Over-relaxed, clipped, cone-tested marching.
+    Fast,
+    /// Normals from six central differences.
+    Central,
+    /// Normals from four tetrahedral samples.
+    Tetra,
+    /// The statistics hook does nothing.
+    Uncounted,
+    /// The statistics hook counts shadow-ray steps.
+    Counted,
+}
+
+impl Variant {
+    /// Every variant.
+    pub const ALL: [Variant; 6] = [
+        Variant::Naive,
+        Variant::Fast,
+        Variant::Central,
+        Variant::Tetra,
+        Variant::Uncounted,
+        Variant::Counted,
+    ];
+
+    /// The `@tag` in the prelude.
+    pub fn tag(self) -> &'static str {
+        match self {
+            Variant::Naive => "naive",
+            Variant::Fast => "fast",
+            Variant::Central => "central",
+            Variant::Tetra => "tetra",
+            Variant::Uncounted => "uncounted",
+            Variant::Counted => "counted",
+        }
+    }
+
+    /// The variants a program's accelerations select, one of each pair; `counted` picks the
+    /// step-statistics form of the statistics hook.
+    pub fn select(accel: &Accel, counted: bool) -> [Variant; 3] {
+        [
+            if accel.fast_march() {
+                Variant::Fast
+            } else {
+                Variant::Naive
+            },
+            if accel.tetra {
+                Variant::Tetra
+            } else {
+                Variant::Central
+            },
+            if counted {
+                Variant::Counted
+            } else {
+                Variant::Uncounted
+            },
+        ]
+    }
+}
+
+/// The kinds of shadow `shadow_ray` traces, named by constants its prelude text defines.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ShadowKind {
+    /// All or nothing.
+    Hard,
+    /// The lecture's soft shadow.
+    Soft,
+    /// The 2018 soft shadow.
+    SoftImproved,
+}
+
+impl ShadowKind {
+    /// Every kind.
+    pub const ALL: [ShadowKind; 3] = [ShadowKind::Hard, ShadowKind::Soft, ShadowKind::SoftImproved];
+
+    /// The constant that names it in shader source.
+    pub fn constant(self) -> &'static str {
+        match self {
+            ShadowKind::Hard => "SHADOW_HARD",
+            ShadowKind::Soft => "SHADOW_SOFT",
+            ShadowKind::SoftImproved => "SHADOW_SOFT_IMPROVED",
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::prelude::items;
+    use crate::print::Lang;
+
+    #[test]
+    fn every_name_is_a_prelude_item_of_both_languages() {
+        for lang in [Lang::Wgsl, Lang::Glsl] {
+            for name in Name::ALL {
+                assert!(
+                    items(lang).iter().any(|i| i.name == name.as_str()),
+                    "{name:?} names `{}`, which the {lang:?} prelude lacks",
+                    name.as_str()
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn every_tag_is_a_variant_and_every_variant_a_tag() {
+        for lang in [Lang::Wgsl, Lang::Glsl] {
+            let tags: Vec<&str> = items(lang)
+                .iter()
+                .map(|i| i.tag.as_str())
+                .filter(|t| !t.is_empty())
+                .collect();
+            for t in &tags {
+                assert!(
+                    Variant::ALL.iter().any(|v| v.tag() == *t),
+                    "the {lang:?} prelude's tag @{t} is no Variant"
+                );
+            }
+            for v in Variant::ALL {
+                assert!(tags.contains(&v.tag()), "{v:?} tags no {lang:?} item");
+            }
+        }
+    }
+
+    #[test]
+    fn shadow_kinds_are_constants_of_the_shadow_ray() {
+        for lang in [Lang::Wgsl, Lang::Glsl] {
+            let item = items(lang)
+                .iter()
+                .find(|i| i.name == Name::ShadowRay.as_str())
+                .expect("shadow_ray is an item");
+            let mut values = vec![];
+            for kind in ShadowKind::ALL {
+                let line = item
+                    .text
+                    .lines()
+                    .find(|l| l.starts_with("const") && l.contains(kind.constant()))
+                    .unwrap_or_else(|| panic!("{lang:?} defines no {}", kind.constant()));
+                let value = line
+                    .rsplit('=')
+                    .next()
+                    .unwrap_or_default()
+                    .trim()
+                    .to_string();
+                assert!(
+                    !values.contains(&value),
+                    "two kinds are {value} in {lang:?}"
+                );
+                values.push(value);
+            }
+        }
+    }
+}

@@ -1,0 +1,286 @@
+//! How nodes map space: the point a single-child node's child sees (transforms, repetition,
+//! mirrors, warps), and what the node does to the child's distance afterwards.
+
+use sdfc_ir::expr::{BinOp, E};
+use sdfc_ir::node::{N, Node};
+
+use super::body::{Body, Slot};
+use super::context::{COMPONENTS, Ctx, lit3, swizzle};
+use crate::ast::{Ex, Ty};
+use crate::prelude::Name;
+
+/// The point a single-child node's child sees, bound to a variable when non-trivial.
+pub fn space(cx: &Ctx, b: &mut Body, n: N, p: &Ex) -> Option<(Ex, N)> {
+    let comment = cx.origin(n);
+    let node = cx.p.graph.node(n);
+    let (q, child) = match node {
+        Node::Transform { m, t, child } => (cx.transform_point(m, t, p), *child),
+        Node::Scale { s, child } => (Ex::bin(BinOp::Div, p.clone(), cx.e(*s)), *child),
+        Node::Stretch { s, child } => (Ex::bin(BinOp::Div, p.clone(), cx.v(*s)), *child),
+        Node::Repeat { period, child, .. } => {
+            let c = |i: usize| {
+                if cx.is(period[i], 0.0) {
+                    p.clone().member(COMPONENTS[i])
+                } else {
+                    Ex::prelude(
+                        Name::RepeatAxis,
+                        vec![p.clone().member(COMPONENTS[i]), cx.e(period[i])],
+                    )
+                }
+            };
+            (Ex::vec3(c(0), c(1), c(2)), *child)
+        }
+        Node::RepeatLimited {
+            period,
+            count,
+            child,
+            ..
+        } => {
+            let c = |i: usize| {
+                if count[i] <= 1 {
+                    p.clone().member(COMPONENTS[i])
+                } else {
+                    Ex::prelude(
+                        Name::RepeatLimitedAxis,
+                        vec![
+                            p.clone().member(COMPONENTS[i]),
+                            cx.e(period[i]),
+                            Ex::F(count[i] as f32),
+                        ],
+                    )
+                }
+            };
+            (Ex::vec3(c(0), c(1), c(2)), *child)
+        }
+        Node::Mirror { axes, child } => {
+            let c = |i: usize| {
+                let pc = p.clone().member(COMPONENTS[i]);
+                if axes[i] {
+                    Ex::call("abs", vec![pc])
+                } else {
+                    pc
+                }
+            };
+            (Ex::vec3(c(0), c(1), c(2)), *child)
+        }
+        Node::Twist {
+            axis,
+            rate,
+            curve,
+            child,
+        } => {
+            let a = *axis as usize;
+            let u = p.clone().member(COMPONENTS[a]);
+            let linear = Ex::bin(BinOp::Mul, cx.e(*rate), u.clone());
+            let angle = if cx.is(*curve, 0.0) {
+                linear
+            } else {
+                let quad = Ex::bin(BinOp::Mul, cx.e(*curve), Ex::bin(BinOp::Mul, u.clone(), u));
+                if cx.is(*rate, 0.0) {
+                    quad
+                } else {
+                    Ex::bin(BinOp::Add, linear, quad)
+                }
+            };
+            (rotated_across(b, p, a, angle, comment.clone()), *child)
+        }
+        Node::Taper {
+            axis,
+            base,
+            rate,
+            child,
+        } => {
+            let a = *axis as usize;
+            let f = Ex::bin(
+                BinOp::Add,
+                cx.e(*base),
+                Ex::bin(BinOp::Mul, cx.e(*rate), p.clone().member(COMPONENTS[a])),
+            );
+            let f = b.bind(Slot::Distance, f, Some("taper factor".into()));
+            let c = |i: usize| {
+                let pc = p.clone().member(COMPONENTS[i]);
+                if i == a {
+                    pc
+                } else {
+                    Ex::bin(BinOp::Mul, pc, f.clone())
+                }
+            };
+            (Ex::vec3(c(0), c(1), c(2)), *child)
+        }
+        Node::Bend { rate, child } => {
+            let angle = Ex::bin(BinOp::Mul, cx.e(*rate), p.clone().member("x"));
+            (rotated_across(b, p, 2, angle, comment.clone()), *child)
+        }
+        Node::Round { child, .. }
+        | Node::Onion { child, .. }
+        | Node::Corrected { child, .. }
+        | Node::Bounded { child, .. }
+        | Node::Paint { child, .. }
+        | Node::Def { child, .. } => return Some((p.clone(), *child)),
+        _ => return None,
+    };
+    let q = if q.is_atom() {
+        q
+    } else {
+        b.bind(Slot::Point, q, comment)
+    };
+    Some((q, child))
+}
+
+/// `p` with its two coordinates across axis `a` rotated by `angle`.
+fn rotated_across(b: &mut Body, p: &Ex, a: usize, angle: Ex, comment: Option<String>) -> Ex {
+    let (i, j) = ((a + 1) % 3, (a + 2) % 3);
+    let pair: &'static str = match (i, j) {
+        (1, 2) => "yz",
+        (2, 0) => "zx",
+        _ => "xy",
+    };
+    let r = b.bind_as(
+        Slot::Point,
+        Ty::Vec2,
+        Ex::prelude(Name::Rotate2d, vec![p.clone().member(pair), angle]),
+        comment,
+    );
+    let mut c = [
+        p.clone().member("x"),
+        p.clone().member("y"),
+        p.clone().member("z"),
+    ];
+    c[i] = r.clone().member("x");
+    c[j] = r.member("y");
+    let [x, y, z] = c;
+    Ex::vec3(x, y, z)
+}
+
+/// Post-processing of a single-child node's distance.
+pub fn post(cx: &Ctx, n: N, p: &Ex, d: Ex) -> Ex {
+    match cx.p.graph.node(n) {
+        Node::Scale { s, .. } => Ex::bin(BinOp::Mul, d, cx.e(*s)),
+        Node::Stretch { s, .. } => {
+            let pool = &cx.p.pool;
+            let min = pool
+                .constant(s[0])
+                .zip(pool.constant(s[1]))
+                .zip(pool.constant(s[2]))
+                .map(|((a, b), c)| a.min(b).min(c));
+            let m = match min {
+                Some(v) => Ex::F(v),
+                None => Ex::call(
+                    "min",
+                    vec![cx.e(s[0]), Ex::call("min", vec![cx.e(s[1]), cx.e(s[2])])],
+                ),
+            };
+            Ex::bin(BinOp::Mul, d, m)
+        }
+        Node::Round { r, .. } => Ex::bin(BinOp::Sub, d, cx.e(*r)),
+        Node::Onion { t, .. } => Ex::bin(BinOp::Sub, Ex::call("abs", vec![d]), cx.e(*t)),
+        Node::Corrected {
+            lc,
+            lo,
+            hi,
+            radius,
+            child,
+        } => {
+            let (centre, half) = sdfc_ir::node::box_centre_half(*lo, *hi);
+            let local = if centre == [0.0; 3] {
+                p.clone()
+            } else {
+                Ex::bin(BinOp::Sub, p.clone(), lit3(centre))
+            };
+            let warp = cx.p.graph.node(*child);
+            let axis = sdfc_ir::node::warp_axis(warp).expect("lowering corrects only warps");
+            let mut args = vec![d, Ex::F(f32::from_bits(*lc))];
+            args.extend(stretch(cx, warp, p));
+            let bounds = Ex::call(
+                "max",
+                vec![
+                    Ex::prelude(Name::SdBox, vec![local.clone(), lit3(half)]),
+                    Ex::prelude(
+                        Name::SdCylinder,
+                        vec![
+                            swizzle(local, axis),
+                            Ex::F(f32::from_bits(*radius)),
+                            Ex::F(half[axis as usize]),
+                        ],
+                    ),
+                ],
+            );
+            Ex::call("max", vec![bounds, Ex::prelude(Name::WarpBound, args)])
+        }
+        _ => d,
+    }
+}
+
+/// `d0, d1, alpha, beta, rho` of a warp's stretch at `p`, as `sdfc_ir::lipschitz::Stretch::of`
+/// computes them on the CPU.
+fn stretch(cx: &Ctx, warp: &Node, p: &Ex) -> Vec<Ex> {
+    let abs = |e: Ex| match e {
+        Ex::F(v) => Ex::F(v.abs()),
+        e => Ex::call("abs", vec![e]),
+    };
+    let across = |a: usize| {
+        let pair = ["yz", "zx", "xy"][a];
+        Ex::call("length", vec![p.clone().member(pair)])
+    };
+    // `c * u + k`, leaving out what is zero.
+    let affine = |k: E, c: E, u: Ex| {
+        if cx.is(c, 0.0) {
+            cx.e(k)
+        } else {
+            let cu = Ex::bin(BinOp::Mul, cx.e(c), u);
+            if cx.is(k, 0.0) {
+                cu
+            } else {
+                Ex::bin(BinOp::Add, cx.e(k), cu)
+            }
+        }
+    };
+    match *warp {
+        Node::Twist {
+            axis, rate, curve, ..
+        } => {
+            let a = axis as usize;
+            let u = p.clone().member(COMPONENTS[a]);
+            let twice = Ex::bin(BinOp::Mul, Ex::F(2.0), u);
+            let beta = match cx.e(curve) {
+                Ex::F(c) => Ex::F(2.0 * c.abs()),
+                c => Ex::bin(BinOp::Mul, Ex::F(2.0), abs(c)),
+            };
+            vec![
+                Ex::F(1.0),
+                Ex::F(0.0),
+                abs(affine(rate, curve, twice)),
+                beta,
+                across(a),
+            ]
+        }
+        Node::Taper {
+            axis, base, rate, ..
+        } => {
+            let a = axis as usize;
+            let u = p.clone().member(COMPONENTS[a]);
+            vec![
+                abs(affine(base, rate, u)),
+                abs(cx.e(rate)),
+                abs(cx.e(rate)),
+                Ex::F(0.0),
+                across(a),
+            ]
+        }
+        Node::Bend { rate, .. } => {
+            let k = abs(cx.e(rate));
+            vec![
+                Ex::bin(
+                    BinOp::Add,
+                    Ex::F(1.0),
+                    Ex::bin(BinOp::Mul, k.clone(), across(2)),
+                ),
+                k,
+                Ex::F(0.0),
+                Ex::F(0.0),
+                Ex::F(0.0),
+            ]
+        }
+        _ => unreachable!("lowering corrects only warps"),
+    }
+}

@@ -1,0 +1,218 @@
+//! Surfaces: `sample_scene`, the distance and material at the hit, and one function per
+//! material the scene paints with.
+
+use std::collections::{BTreeSet, HashMap};
+
+use sdfc_ir::Texture;
+use sdfc_ir::node::{N, Node};
+
+use super::body::{Body, Slot};
+use super::context::{Ctx, lit3};
+use super::distance::Distances;
+use super::space::{post, space};
+use crate::ast::{Ex, Function, St, Ty};
+use crate::prelude::Name;
+
+/// Generates `sample_scene`, collecting the materials it calls.
+pub struct Surfaces<'a, 'p> {
+    /// Distances of the unpainted parts.
+    pub d: Distances<'a, 'p>,
+    /// The materials called so far.
+    pub used: BTreeSet<u32>,
+    paint: HashMap<N, bool>,
+}
+
+impl<'a, 'p> Surfaces<'a, 'p> {
+    /// A generator writing helpers through `d`.
+    pub fn new(d: Distances<'a, 'p>) -> Self {
+        Surfaces {
+            d,
+            used: BTreeSet::new(),
+            paint: HashMap::new(),
+        }
+    }
+
+    /// Whether anything below `n` is painted.
+    fn has_paint(&mut self, n: N) -> bool {
+        if let Some(&v) = self.paint.get(&n) {
+            return v;
+        }
+        let node = self.d.cx.p.graph.node(n);
+        let v = matches!(node, Node::Paint { .. })
+            || node.children().into_iter().any(|c| self.has_paint(c));
+        self.paint.insert(n, v);
+        v
+    }
+
+    /// The sample (distance and surface) of node `n` at `p`, painted with `material` unless
+    /// a node below paints it.
+    fn sample(&mut self, b: &mut Body, n: N, p: &Ex, material: u32) -> Ex {
+        let cx = self.d.cx;
+        if !self.has_paint(n) {
+            self.used.insert(material);
+            let d = if n == cx.p.root {
+                Ex::scene("sdf_scene", vec![p.clone()])
+            } else {
+                self.d.dist(b, n, p, None)
+            };
+            return Ex::scene(material_name(cx, material), vec![Ex::var("pw"), d]);
+        }
+        let node = cx.p.graph.node(n);
+        let comment = cx.origin(n);
+        let value = match node {
+            Node::Paint { material, child } => return self.sample(b, *child, p, *material),
+            Node::Def { child, .. } => return self.sample(b, *child, p, material),
+            Node::Repeat { near, child, .. } | Node::RepeatLimited { near, child, .. }
+                if near.contains(&true) =>
+            {
+                // Shade the nearest copy: pick its cell by distance, then sample it once.
+                let (cells, f) = self.d.cells(b, n, p, None);
+                let mut best: Option<(Ex, Ex)> = None;
+                for q in cells {
+                    let d = b.bind(Slot::Distance, Ex::scene(f.clone(), vec![q.clone()]), None);
+                    best = Some(match best {
+                        None => (q, d),
+                        Some((bq, bd)) => {
+                            let nearer =
+                                Ex::prelude(Name::NearerPoint, vec![bq, bd.clone(), q, d.clone()]);
+                            let nq = b.bind(Slot::Point, nearer, None);
+                            let nd = b.bind(Slot::Distance, Ex::call("min", vec![bd, d]), None);
+                            (nq, nd)
+                        }
+                    });
+                }
+                let q = best.expect("at least the own cell").0;
+                return self.sample(b, *child, &q, material);
+            }
+            Node::Union(c) | Node::Intersection(c) | Node::Difference(c) => {
+                let f = match node {
+                    Node::Union(_) => Name::SampleUnion,
+                    Node::Intersection(_) => Name::SampleIntersection,
+                    _ => Name::SampleDifference,
+                };
+                b.chain(
+                    self,
+                    Slot::Sample,
+                    c,
+                    |g, b, &child| g.sample(b, child, p, material),
+                    |acc, s| Ex::prelude(f, vec![acc, s]),
+                )
+            }
+            Node::SmoothUnion { k, children }
+            | Node::SmoothIntersection { k, children }
+            | Node::SmoothDifference { k, children } => {
+                let (sa, sb) = match node {
+                    Node::SmoothUnion { .. } => (1.0, 1.0),
+                    Node::SmoothIntersection { .. } => (-1.0, -1.0),
+                    _ => (-1.0, 1.0),
+                };
+                let k = cx.e(*k);
+                let mut acc = self.sample(b, children[0], p, material);
+                for &c in &children[1..] {
+                    let s = self.sample(b, c, p, material);
+                    acc = Ex::prelude(
+                        Name::SampleSmooth,
+                        vec![acc, s, k.clone(), Ex::F(sa), Ex::F(sb)],
+                    );
+                }
+                acc
+            }
+            _ => {
+                let (q, child) = space(cx, b, n, p).expect("every non-leaf node maps space");
+                let s = self.sample(b, child, &q, material);
+                let s = if s.is_atom() {
+                    s
+                } else {
+                    b.bind(Slot::Sample, s, None)
+                };
+                let d = post(cx, n, p, s.clone().member("d"));
+                if d == s.clone().member("d") {
+                    return s;
+                }
+                Ex::prelude(Name::WithDistance, vec![s, d])
+            }
+        };
+        b.bind(Slot::Sample, value, comment)
+    }
+
+    /// `sample_scene(pw)`.
+    pub fn sample_function(&mut self) -> Function {
+        let mut b = Body::default();
+        let root = self.d.cx.p.root;
+        let value = self.sample(&mut b, root, &Ex::var("pw"), 0);
+        b.stmts.push(St::Return(value));
+        Function {
+            doc: vec!["The scene's distance and surface at world point pw, evaluated once per pixel at the hit.".into()],
+            name: "sample_scene".into(),
+            params: vec![("pw".into(), Ty::Vec3)],
+            ret: Ty::Sample,
+            body: b.stmts,
+        }
+    }
+}
+
+fn material_name(cx: &Ctx, m: u32) -> String {
+    format!("material_{}", cx.material_ident(m))
+}
+
+/// `material_NAME(pw, d)`: material `m`'s sample at world point `pw` and distance `d`.
+pub fn material_function(cx: &Ctx, m: u32) -> Function {
+    let mat = &cx.p.materials[m as usize];
+    let mut body = vec![];
+    let albedo = match &mat.texture {
+        None => lit3(mat.color),
+        Some(Texture::DistanceBands {
+            def,
+            from,
+            to,
+            period,
+            every,
+            width,
+            line,
+        }) => {
+            body.push(St::Let {
+                name: "to_def".into(),
+                ty: Ty::F32,
+                value: Ex::scene(cx.def_name(*def), vec![Ex::var("pw")]),
+                comment: Some(format!("distance to \"{}\"", cx.p.defs[*def].name)),
+            });
+            Ex::prelude(
+                Name::DistanceBands,
+                vec![
+                    Ex::var("to_def"),
+                    lit3(*from),
+                    lit3(*to),
+                    Ex::F(*period),
+                    Ex::F(*every),
+                    Ex::F(*width),
+                    lit3(*line),
+                ],
+            )
+        }
+        Some(Texture::Checker { size, other }) => Ex::prelude(
+            Name::Checker,
+            vec![Ex::var("pw"), Ex::F(*size), lit3(mat.color), lit3(*other)],
+        ),
+    };
+    body.push(St::Return(Ex::prelude(
+        Name::Sample,
+        vec![
+            Ex::var("d"),
+            albedo,
+            Ex::F(mat.ambient),
+            Ex::F(mat.diffuse),
+            Ex::F(mat.specular),
+            Ex::F(mat.shininess),
+        ],
+    )));
+    Function {
+        doc: vec![format!(
+            "Material \"{}\": albedo, ambient, diffuse, specular, shininess.",
+            mat.name
+        )],
+        name: material_name(cx, m),
+        params: vec![("pw".into(), Ty::Vec3), ("d".into(), Ty::F32)],
+        ret: Ty::Sample,
+        body,
+    }
+}

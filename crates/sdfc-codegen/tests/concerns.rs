@@ -1,0 +1,200 @@
+//! Snapshots of the generated scene code, one small scene per concern of the generator
+//! (distances, culling, surfaces, lights, constants), with the prelude left out: a change
+//! to one concern shows up in its own snapshot only. Every shader here also passed naga.
+
+use sdfc_codegen::{Stage, Target};
+use sdfc_ir::Accel;
+
+/// The generated parts of `target`'s fragment shader for scene `ron` (constants, the
+/// scene's functions, its lights and background), without the prelude and entry points.
+fn generated(ron: &str, accel: Accel, target: Target) -> String {
+    let loaded = sdfc_scene::from_bytes("test.ron", ron.as_bytes()).expect("the scene loads");
+    let program = sdfc_ir::compile_with(&loaded, accel).expect("the scene lowers");
+    let text = sdfc_codegen::generate(&program, target, Stage::Fragment).expect("it validates");
+    let start = text
+        .find("// Most steps a ray takes")
+        .expect("constants come first");
+    let mut out = String::new();
+    let mut keep = true;
+    for line in text[start..].lines() {
+        if line.starts_with("// ---- ") {
+            keep = !line.contains("runtime prelude");
+            if line.contains("the pixel") {
+                break;
+            }
+        }
+        if keep {
+            out.push_str(line);
+            out.push('\n');
+        }
+    }
+    out
+}
+
+/// Snapshots `ron`'s generated WGSL as `name`.
+fn check(name: &str, ron: &str, accel: Accel) {
+    insta::assert_snapshot!(name, generated(ron, accel, Target::Wgsl));
+}
+
+fn scene(root: &str, rest: &str) -> String {
+    format!("Scene(name: \"test\", root: {root}, lights: [], {rest})")
+}
+
+#[test]
+fn distances() {
+    let cases = [
+        (
+            "distance_primitives",
+            "Union([Sphere(radius: 1), Box(half_size: (1, 2, 3)), CheapBox(half_size: 1), \
+             RoundBox(half_size: 1, radius: 0.25), Plane(normal: (0, 1, 0), offset: -1), \
+             Torus(major: 2, minor: 0.5, axis: X), Cylinder(radius: 1, half_height: 2, axis: Z), \
+             Capsule(radius: 0.5, half_height: 1, axis: Y), Ellipsoid(radii: (1, 2, 3))])",
+        ),
+        (
+            "distance_transforms",
+            "Union([Translate(by: (1, 2, 3), child: Sphere(radius: 1)), \
+             Rotate(axis: (0, 1, 0), degrees: 30, child: Box(half_size: 1)), \
+             Scale(by: 2, child: Sphere(radius: 1)), Scale(by: (1, 2, 3), child: Sphere(radius: 1)), \
+             Round(radius: 0.1, child: Box(half_size: 1)), Onion(thickness: 0.1, child: Sphere(radius: 1))])",
+        ),
+        (
+            // Ten children: the running minimum is bound to a variable after eight.
+            "distance_chain",
+            "Union([Sphere(radius: 1), Translate(by: (3, 0, 0), child: Sphere(radius: 1)), \
+             Translate(by: (6, 0, 0), child: Sphere(radius: 1)), Translate(by: (9, 0, 0), child: Sphere(radius: 1)), \
+             Translate(by: (12, 0, 0), child: Sphere(radius: 1)), Translate(by: (15, 0, 0), child: Sphere(radius: 1)), \
+             Translate(by: (18, 0, 0), child: Sphere(radius: 1)), Translate(by: (21, 0, 0), child: Sphere(radius: 1)), \
+             Translate(by: (24, 0, 0), child: Sphere(radius: 1)), Translate(by: (27, 0, 0), child: Sphere(radius: 1))])",
+        ),
+        (
+            "distance_csg",
+            "Union([Intersection([Sphere(radius: 1), Box(half_size: 0.8)]), \
+             Difference([Box(half_size: 1), Sphere(radius: 1.2)]), \
+             SmoothUnion(k: 0.5, children: [Sphere(radius: 1), Translate(by: (1, 0, 0), child: Sphere(radius: 1))]), \
+             SmoothIntersection(k: 0.5, children: [Sphere(radius: 1), Box(half_size: 0.8)]), \
+             SmoothDifference(k: 0.5, children: [Box(half_size: 1), Sphere(radius: 1.2)])])",
+        ),
+        (
+            "distance_warps",
+            "Union([Twist(axis: Y, rate: 30, child: Box(half_size: (1, 2, 1))), \
+             Bend(rate: 10, child: Box(half_size: (2, 0.5, 0.5))), \
+             Taper(axis: Y, rate: 0.2, child: Cylinder(radius: 1, half_height: 1, axis: Y))])",
+        ),
+        (
+            // An offset child is evaluated in its own and the neighbouring cell.
+            "distance_repetition",
+            "Union([Repeat(period: (4, 0, 0), child: Translate(by: (-1.5, 0, 0), child: Sphere(radius: 0.4))), \
+             RepeatLimited(period: 3, count: (3, 1, 3), child: Sphere(radius: 1)), \
+             Mirror(axes: [X, Z], child: Translate(by: (2, 0, 2), child: Sphere(radius: 1)))])",
+        ),
+    ];
+    for (name, root) in cases {
+        check(name, &scene(root, ""), Accel::naive());
+    }
+    let defs = scene(
+        "Union([Ref(\"ball\"), Translate(by: (3, 0, 0), child: Ref(\"ball\"))])",
+        "defs: {\"ball\": Sphere(radius: 1), \"Ball\": Box(half_size: 1)},",
+    );
+    check("distance_definitions", &defs, Accel::naive());
+}
+
+#[test]
+fn large_unions_are_split_into_parts() {
+    let children: Vec<String> = (0..70)
+        .map(|i| format!("Translate(by: ({}, 0, 0), child: Sphere(radius: 1))", 3 * i))
+        .collect();
+    let ron = scene(&format!("Union([{}])", children.join(", ")), "");
+    check("distance_parts", &ron, Accel::naive());
+}
+
+#[test]
+fn culling() {
+    // Eight shapes in two rows: the bounding-volume hierarchy boxes each row and each pair.
+    let shapes: Vec<String> = (0..8)
+        .map(|i| {
+            let shape = ["Sphere(radius: 1)", "Box(half_size: 1)"][i % 2];
+            format!(
+                "Translate(by: ({}, 0, {}), child: {shape})",
+                4 * (i % 4),
+                6 * (i / 4)
+            )
+        })
+        .collect();
+    let root = format!(
+        "Union([Plane(normal: (0, 1, 0), offset: -1), {}])",
+        shapes.join(", ")
+    );
+    let all = Accel {
+        bounds: true,
+        ..Accel::default()
+    };
+    check("culling_bounds_span_planes", &scene(&root, ""), all);
+}
+
+#[test]
+fn surfaces() {
+    let ron = scene(
+        "Union([Material(name: \"bands\", child: Plane(normal: (0, 1, 0), offset: -1)), \
+         Material(name: \"checks\", child: Translate(by: (3, 0, 0), child: Sphere(radius: 1))), \
+         SmoothUnion(k: 0.5, children: [Ref(\"ball\"), Material(name: \"red-1\", child: Box(half_size: 0.5))])])",
+        "defs: {\"ball\": Sphere(radius: 1)}, materials: {\
+         \"bands\": (texture: DistanceBands(to: \"ball\")), \
+         \"checks\": (texture: Checker(size: 0.5, other: (0, 0, 0))), \
+         \"red-1\": (color: (1, 0, 0)), \"red_1\": (color: (0.5, 0, 0))},",
+    );
+    check("surface_materials", &ron, Accel::naive());
+    let repeated = scene(
+        "Repeat(period: (4, 0, 0), child: Material(name: \"red\", \
+         child: Translate(by: (-1.5, 0, 0), child: Sphere(radius: 0.4))))",
+        "materials: {\"red\": (color: (1, 0, 0))},",
+    );
+    check("surface_nearest_cell", &repeated, Accel::naive());
+}
+
+#[test]
+fn lights_and_background() {
+    let lights = "lights: [\
+        Point(position: (6, 12, 8), shadow: Hard), \
+        Spot(position: (0, 8, 0), direction: (0, -1, 0), angle: 30, shadow: Soft(k: 8)), \
+        Directional(direction: (-1, -1, 0), shadow: Soft(k: 16, improved: true)), \
+        Point(position: (-6, 2, 0), color: (0.5, 0.5, 1))], \
+        background: Gradient(top: (0, 0, 1), bottom: (1, 1, 1)),";
+    let ron = format!("Scene(name: \"test\", root: Sphere(radius: 1), {lights})");
+    check("lights_naive", &ron, Accel::naive());
+    check("lights_fast", &ron, Accel::default());
+    let unlit =
+        "Scene(name: \"test\", root: Sphere(radius: 1), lights: [], background: Color(0.25))";
+    check("lights_none", unlit, Accel::naive());
+}
+
+#[test]
+fn glsl_spells_the_same_code_its_own_way() {
+    let ron = "Scene(name: \"test\", root: Union([Sphere(radius: 1), \
+               Translate(by: (2, 0, 0), child: Box(half_size: 1))]), \
+               lights: [Point(position: (6, 12, 8), shadow: Soft(k: 8))])";
+    insta::assert_snapshot!(
+        "glsl_lights_and_constants",
+        generated(ron, Accel::default(), Target::Glsl450)
+    );
+}
+
+#[test]
+fn the_statistics_build_counts_shadow_steps_through_the_prelude_hook() {
+    let ron = "Scene(name: \"test\", root: Sphere(radius: 1), \
+               lights: [Point(position: (6, 12, 8), shadow: Hard)])";
+    let loaded = sdfc_scene::from_bytes("test.ron", ron.as_bytes()).unwrap();
+    let program = sdfc_ir::compile(&loaded).unwrap();
+    let plain = sdfc_codegen::generate(&program, Target::Wgsl, Stage::Fragment).unwrap();
+    let counted = sdfc_codegen::generate_with_steps(&program).unwrap();
+    let increment = "SHADOW_STEPS_TAKEN = SHADOW_STEPS_TAKEN + 1.0;";
+    assert!(!plain.contains("SHADOW_STEPS_TAKEN"), "{plain}");
+    assert!(plain.contains("fn count_shadow_step() {\n}"));
+    assert_eq!(counted.matches(increment).count(), 1, "{counted}");
+    assert_eq!(counted.matches("count_shadow_step();").count(), 1);
+    assert!(counted.contains("fn fs_steps"));
+    // A scene without shadow rays still has the counter fs_steps reads.
+    let unlit =
+        sdfc_scene::from_bytes("u.ron", b"Scene(root: Sphere(radius: 1), lights: [])").unwrap();
+    let unlit = sdfc_codegen::generate_with_steps(&sdfc_ir::compile(&unlit).unwrap()).unwrap();
+    assert!(unlit.contains("var<private> SHADOW_STEPS_TAKEN"));
+}
