@@ -1,8 +1,8 @@
 //! How the scene is seen: lights, cameras, the background and the render settings, all fixed
 //! when the scene is compiled.
 
-use super::Checker;
 use super::values::{Rule, When};
+use super::{Checker, names};
 use crate::error::{Diagnostic, ErrorKind};
 use crate::schema::{Background, Light, Render, Scene, Shadow};
 use crate::suggest::did_you_mean;
@@ -38,7 +38,7 @@ pub(super) fn screenshot_camera(scene: &Scene) -> Result<usize, Diagnostic> {
         .position(|&n| n == cam.value)
         .ok_or_else(|| {
             let mut names: Vec<&str> = CAMERA_PRESETS.to_vec();
-            names.extend(scene.cameras.names());
+            names.extend(names::known(&scene.cameras));
             let d = Diagnostic::new(
                 ErrorKind::Reference,
                 cam.span,

@@ -3,8 +3,8 @@
 
 use std::collections::{HashMap, VecDeque};
 
-use super::Checker;
 use super::values::{Rule, When};
+use super::{Checker, names};
 use crate::error::{Diagnostic, ErrorKind};
 use crate::schema::{Material, Node, Scene, Texture, Tree};
 use crate::span::{Span, Spanned};
@@ -22,27 +22,27 @@ pub(super) fn numbered(scene: &Scene) -> Vec<(&str, Material)> {
     all
 }
 
-/// Where material `name` stands in [`numbered`], or the diagnostic for an unknown name.
+/// Where material `name` stands in [`numbered`], or the diagnostic for an unknown name
+/// (`default` too must be declared to be named).
 pub(super) fn index(scene: &Scene, name: &Spanned<String>) -> Result<usize, Diagnostic> {
-    let names = scene.materials.names();
-    if !names.contains(&name.value.as_str()) {
-        let mut d = Diagnostic::new(
-            ErrorKind::Reference,
-            name.span,
-            format!("no material named `{}`", name.value),
-        )
-        .with_label("not a key of `materials`");
-        if let Some(s) = did_you_mean(&name.value, &names) {
-            d = d.with_help(format!("did you mean `{s}`?"));
+    let names = names::known(&scene.materials);
+    let declared = names.contains(&name.value.as_str());
+    let mut order = numbered(scene).into_iter().map(|(n, _)| n);
+    match order.position(|n| n == name.value) {
+        Some(i) if declared => Ok(i),
+        _ => {
+            let mut d = Diagnostic::new(
+                ErrorKind::Reference,
+                name.span,
+                format!("no material named `{}`", name.value),
+            )
+            .with_label("not a key of `materials`");
+            if let Some(s) = did_you_mean(&name.value, &names) {
+                d = d.with_help(format!("did you mean `{s}`?"));
+            }
+            Err(d)
         }
-        return Err(d);
     }
-    let others = names.iter().filter(|&&n| n != "default");
-    Ok(if name.value == "default" {
-        0
-    } else {
-        1 + others.take_while(|&&n| n != name.value).count()
-    })
 }
 
 /// The definition a texture's `DistanceBands(to: ...)` measures, or why there is none.
@@ -54,7 +54,7 @@ pub(super) fn measured<'a>(scene: &'a Scene, to: &Spanned<String>) -> Result<&'a
             format!("no definition named `{}`", to.value),
         )
         .with_label("the bands measure the distance to a key of `defs`");
-        if let Some(s) = did_you_mean(&to.value, &scene.defs.names()) {
+        if let Some(s) = did_you_mean(&to.value, &names::known(&scene.defs)) {
             d = d.with_help(format!("did you mean `{s}`?"));
         }
         d

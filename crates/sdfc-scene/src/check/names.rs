@@ -4,6 +4,26 @@ use super::Checker;
 use crate::error::{Diagnostic, ErrorKind};
 use crate::schema::Named;
 
+/// Whether `name` may name a definition, material or camera.
+fn usable(name: &str) -> bool {
+    !name.is_empty()
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
+}
+
+/// The names a reference may be suggested, or listed: each usable name once, in file order
+/// (a bad or repeated one is reported where it is written).
+pub(super) fn known<T>(map: &Named<T>) -> Vec<&str> {
+    let mut out: Vec<&str> = vec![];
+    for name in map.names() {
+        if usable(name) && !out.contains(&name) {
+            out.push(name);
+        }
+    }
+    out
+}
+
 impl Checker<'_> {
     pub(super) fn names(&mut self) {
         let scene = self.scene;
@@ -24,12 +44,7 @@ impl Checker<'_> {
                     .with_label("second definition")
                     .with_help("rename one of them"),
                 );
-            } else if key.value.is_empty()
-                || !key
-                    .value
-                    .chars()
-                    .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
-            {
+            } else if !usable(&key.value) {
                 self.push(
                     Diagnostic::new(
                         ErrorKind::Reference,

@@ -2,7 +2,7 @@
 
 use std::collections::HashMap;
 
-use super::Checker;
+use super::{Checker, names};
 use crate::error::{Diagnostic, ErrorKind};
 use crate::schema::{Node, Scene, Tree};
 use crate::span::Spanned;
@@ -14,7 +14,7 @@ pub(super) fn definition<'a>(
     name: &Spanned<String>,
 ) -> Result<&'a Tree, Diagnostic> {
     scene.defs.get(&name.value).ok_or_else(|| {
-        let names = scene.defs.names();
+        let names = names::known(&scene.defs);
         let d = Diagnostic::new(
             ErrorKind::Reference,
             name.span,
