@@ -5,8 +5,10 @@
 //   node web/e2e/figures.mjs http://127.0.0.1:8000 [RUNS]
 //
 // For each task: the compile time (text to GLSL ES in WebAssembly) and WebGL2's link time,
-// median of RUNS page loads; edit -> new frame latency (a space typed at the end of the text,
-// debounce included), median of RUNS edits; frames per second at 640x480 with time running.
+// median of RUNS page loads (the first compile of a page runs on V8's baseline wasm code);
+// then RUNS edits (a space typed at the end of the text): the compile time again, now warm,
+// and the edit -> new frame latency, debounce included; frames per second at 640x480 with
+// time running.
 import { chromium } from "playwright-core";
 import { mkdtempSync } from "node:fs";
 import { tmpdir } from "node:os";
@@ -33,8 +35,8 @@ async function open(query) {
 }
 const stats = (page) => page.evaluate(() => ({ ...window.sdfcPlayground.state.stats }));
 
-console.log("| scene | compile (wasm) ms | WebGL2 link ms | edit → frame ms | fps at 640×480 |");
-console.log("| --- | ---: | ---: | ---: | ---: |");
+console.log("| scene | first compile ms | WebGL2 link ms | compile on edit ms | edit → frame ms | fps at 640×480 |");
+console.log("| --- | ---: | ---: | ---: | ---: | ---: |");
 for (const task of TASKS) {
   const compile = [];
   const link = [];
@@ -47,13 +49,16 @@ for (const task of TASKS) {
   }
   const page = await open(`?example=${task}&width=640&height=480&paused=1`);
   const latency = [];
+  const warm = [];
   await page.locator(".cm-content").click();
   for (let i = 0; i < RUNS; i++) {
     const before = await page.evaluate(() => Number(document.documentElement.dataset.programs));
     await page.keyboard.press("Control+End");
     await page.keyboard.type(" ");
     await page.waitForFunction((n) => Number(document.documentElement.dataset.programs) > n, before);
-    latency.push((await stats(page)).editToFrameMs);
+    const s = await stats(page);
+    latency.push(s.editToFrameMs);
+    warm.push(s.compileMs);
   }
   await page.close();
   const running = await open(`?example=${task}&width=640&height=480`);
@@ -61,6 +66,6 @@ for (const task of TASKS) {
   const fps = (await stats(running)).fps;
   await running.close();
   const f = (x) => x.toFixed(1);
-  console.log(`| ${task} | ${f(median(compile))} | ${f(median(link))} | ${f(median(latency))} | ${fps.toFixed(1)} |`);
+  console.log(`| ${task} | ${f(median(compile))} | ${f(median(link))} | ${f(median(warm))} | ${f(median(latency))} | ${fps.toFixed(1)} |`);
 }
 await context.close();
