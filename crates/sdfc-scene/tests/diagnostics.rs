@@ -313,3 +313,25 @@ fn rules_that_were_serde_s_or_lowering_s_are_reported_with_the_others() {
         ],
     );
 }
+
+#[test]
+fn a_bad_or_repeated_name_is_never_suggested() {
+    let help = |src: &str| -> Vec<Option<String>> {
+        parse_str(src)
+            .unwrap_err()
+            .into_iter()
+            .map(|d| d.help)
+            .collect()
+    };
+    assert_eq!(
+        help(r#"Scene(defs: {"": Sphere(radius: 1)}, root: Ref("x"))"#),
+        [None, Some("add it under `defs: { \"name\": ... }`".into())]
+    );
+    assert_eq!(
+        help(r#"Scene(defs: {"a": Sphere(radius: 1), "a": Box(half_size: 1)}, root: Ref("zz"))"#),
+        [
+            Some("rename one of them".into()),
+            Some("the definitions are `a`".into())
+        ]
+    );
+}
