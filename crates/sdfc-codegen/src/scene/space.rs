@@ -64,10 +64,7 @@ pub fn space(cx: &Ctx, b: &mut Body, n: N, p: &Ex) -> Option<(Ex, N)> {
             (Ex::vec3(c(0), c(1), c(2)), *child)
         }
         Node::Twist {
-            axis,
-            rate,
-            curve,
-            child,
+            axis, rate, curve, ..
         } => {
             let a = *axis as usize;
             let u = p.clone().member(COMPONENTS[a]);
@@ -82,13 +79,13 @@ pub fn space(cx: &Ctx, b: &mut Body, n: N, p: &Ex) -> Option<(Ex, N)> {
                     Ex::bin(BinOp::Add, linear, quad)
                 }
             };
-            (rotated_across(b, p, a, angle, comment.clone()), *child)
+            (
+                rotated_across(b, p, a, angle, comment.clone()),
+                node.children()[0],
+            )
         }
         Node::Taper {
-            axis,
-            base,
-            rate,
-            child,
+            axis, base, rate, ..
         } => {
             let a = *axis as usize;
             let f = Ex::bin(
@@ -105,7 +102,7 @@ pub fn space(cx: &Ctx, b: &mut Body, n: N, p: &Ex) -> Option<(Ex, N)> {
                     Ex::bin(BinOp::Mul, pc, f.clone())
                 }
             };
-            (Ex::vec3(c(0), c(1), c(2)), *child)
+            (Ex::vec3(c(0), c(1), c(2)), node.children()[0])
         }
         Node::Bend { rate, child } => {
             let angle = Ex::bin(BinOp::Mul, cx.e(*rate), p.clone().member("x"));
@@ -154,7 +151,8 @@ fn rotated_across(b: &mut Body, p: &Ex, a: usize, angle: Ex, comment: Option<Str
 
 /// Post-processing of a single-child node's distance.
 pub fn post(cx: &Ctx, n: N, p: &Ex, d: Ex) -> Ex {
-    match cx.p.graph.node(n) {
+    let node = cx.p.graph.node(n);
+    match node {
         Node::Scale { s, .. } => Ex::bin(BinOp::Mul, d, cx.e(*s)),
         Node::Stretch { s, .. } => {
             let pool = &cx.p.pool;
@@ -175,11 +173,7 @@ pub fn post(cx: &Ctx, n: N, p: &Ex, d: Ex) -> Ex {
         Node::Round { r, .. } => Ex::bin(BinOp::Sub, d, cx.e(*r)),
         Node::Onion { t, .. } => Ex::bin(BinOp::Sub, Ex::call("abs", vec![d]), cx.e(*t)),
         Node::Corrected {
-            lc,
-            lo,
-            hi,
-            radius,
-            child,
+            lc, lo, hi, radius, ..
         } => {
             let (centre, half) = sdfc_ir::node::box_centre_half(*lo, *hi);
             let local = if centre == [0.0; 3] {
@@ -187,7 +181,7 @@ pub fn post(cx: &Ctx, n: N, p: &Ex, d: Ex) -> Ex {
             } else {
                 Ex::bin(BinOp::Sub, p.clone(), lit3(centre))
             };
-            let warp = cx.p.graph.node(*child);
+            let warp = cx.p.graph.node(node.children()[0]);
             let axis = sdfc_ir::node::warp_axis(warp).expect("lowering corrects only warps");
             let mut args = vec![d, Ex::F(f32::from_bits(*lc))];
             args.extend(stretch(cx, warp, p));
