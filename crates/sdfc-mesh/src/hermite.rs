@@ -4,9 +4,10 @@ use glam::Vec3;
 
 use crate::field::Field;
 
-/// Refinement steps of the crossing: Illinois false position converges superlinearly, so a
-/// few steps put the point within rounding of the surface.
-const STEPS: usize = 6;
+/// Most refinement steps of a crossing. Illinois false position converges superlinearly on
+/// smooth fields, which stop within a few steps; a kinked field (a corrected warp) keeps its
+/// bracket shrinking until this.
+const STEPS: usize = 12;
 
 /// A surface point and its unit normal.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -24,37 +25,41 @@ pub(crate) fn inside(d: f32) -> bool {
 
 /// The crossing on the edge from `a` (value `fa`) to `b` (value `fb`), whose signs differ.
 pub(crate) fn crossing(field: &dyn Field, a: Vec3, fa: f32, b: Vec3, fb: f32, h: f32) -> Hermite {
-    let (mut t0, mut f0, mut t1, mut f1) = (0.0f32, fa, 1.0f32, fb);
+    // The bracket [t0, t1], the true value at t0, and the weights false position uses.
+    let (mut t0, mut v0, mut t1) = (0.0f32, fa, 1.0f32);
+    let (mut w0, mut w1) = (fa, fb);
     let mut side = 0i8;
+    let mut best = if fa.abs() <= fb.abs() {
+        (0.0, fa)
+    } else {
+        (1.0, fb)
+    };
     for _ in 0..STEPS {
-        let t = (t0 + (t1 - t0) * f0 / (f0 - f1)).clamp(t0, t1);
+        let t = (t0 + (t1 - t0) * w0 / (w0 - w1)).clamp(t0, t1);
         let ft = field.distance(a.lerp(b, t));
+        if ft.abs() < best.1.abs() {
+            best = (t, ft);
+        }
         // Close enough that the rest is rounding: flat faces stop after one step.
         if ft.abs() <= h * 1e-5 {
-            (t0, t1, f0, f1) = (t, t, 0.0, 0.0);
             break;
         }
-        if inside(ft) == inside(f0) {
-            (t0, f0) = (t, ft);
-            // Illinois: the end kept twice in a row has its value halved, so it is let go.
+        if inside(ft) == inside(v0) {
+            (t0, v0, w0) = (t, ft, ft);
+            // Illinois: the end kept twice in a row has its weight halved, so it is let go.
             if side == -1 {
-                f1 *= 0.5;
+                w1 *= 0.5;
             }
             side = -1;
         } else {
-            (t1, f1) = (t, ft);
+            (t1, w1) = (t, ft);
             if side == 1 {
-                f0 *= 0.5;
+                w0 *= 0.5;
             }
             side = 1;
         }
     }
-    let t = if f0 == f1 {
-        t0
-    } else {
-        (t0 + (t1 - t0) * f0 / (f0 - f1)).clamp(t0, t1)
-    };
-    let p = a.lerp(b, t);
+    let p = a.lerp(b, best.0);
     let fallback = (b - a) * if inside(fa) { 1.0 } else { -1.0 };
     Hermite {
         p,
@@ -62,9 +67,14 @@ pub(crate) fn crossing(field: &dyn Field, a: Vec3, fa: f32, b: Vec3, fb: f32, h:
     }
 }
 
-/// The unit gradient at `p` from four tetrahedral samples a hundredth of a cell away: narrow
-/// enough that only crossings that close to an edge of the shape see both of its faces.
+/// The unit gradient at `p`.
 pub(crate) fn normal(field: &dyn Field, p: Vec3, h: f32) -> Option<Vec3> {
+    gradient(field, p, h).try_normalize()
+}
+
+/// The gradient at `p` from four tetrahedral samples a hundredth of a cell away: narrow
+/// enough that only crossings that close to an edge of the shape see both of its faces.
+pub(crate) fn gradient(field: &dyn Field, p: Vec3, h: f32) -> Vec3 {
     let e = h * 1e-2;
     [
         Vec3::new(1.0, -1.0, -1.0),
@@ -75,5 +85,5 @@ pub(crate) fn normal(field: &dyn Field, p: Vec3, h: f32) -> Option<Vec3> {
     .iter()
     .map(|&k| k * field.distance(p + k * e))
     .sum::<Vec3>()
-    .try_normalize()
+        / (4.0 * e)
 }

@@ -222,7 +222,7 @@ fn place(field: &dyn Field, planes: &[Hermite], corners: &[(Vec3, f32); 8], h: f
     }
 }
 
-/// Moves a QEF vertex onto the surface along the gradient, within its cell, while that brings
+/// Moves a QEF vertex onto the surface by Newton steps along the gradient, within its cell, while that brings
 /// it closer: on curved patches the tangent planes meet slightly off the surface, and where
 /// a feature was clamped the vertex is pulled back onto the shape.
 fn settle(field: &dyn Field, mut p: Vec3, lo: Vec3, hi: Vec3, h: f32) -> (Vec3, f32) {
@@ -231,10 +231,13 @@ fn settle(field: &dyn Field, mut p: Vec3, lo: Vec3, hi: Vec3, h: f32) -> (Vec3, 
         if d.abs() < 1e-4 * h {
             break;
         }
-        let Some(n) = hermite::normal(field, p, h) else {
+        // Newton's step: exact for a plane, and for a corrected field (gradient below 1)
+        // where a unit step would fall short.
+        let g = hermite::gradient(field, p, h);
+        if g.length_squared() < 1e-12 {
             break;
-        };
-        let q = (p - n * d).clamp(lo, hi);
+        }
+        let q = (p - g * (d / g.length_squared())).clamp(lo, hi);
         let dq = field.distance(q);
         if dq.abs() >= d.abs() {
             break;

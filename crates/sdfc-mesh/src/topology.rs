@@ -17,7 +17,8 @@ pub struct Topology {
     pub boundary_edges: usize,
     /// Edges of more than two triangles.
     pub non_manifold_edges: usize,
-    /// Edges of two triangles that run it the same way (the orientation flips across it).
+    /// Edges of two or more triangles that run it more often one way than the other (the
+    /// orientation flips across it).
     pub misoriented_edges: usize,
     /// Vertices whose triangles are not one closed fan (a pinch, or a hole's rim).
     pub non_manifold_vertices: usize,
@@ -30,14 +31,20 @@ pub struct Topology {
 }
 
 impl Topology {
-    /// Every edge shared by exactly two triangles that run it in opposite directions.
+    /// Watertight: every edge is run as often in one direction as in the other, so the mesh
+    /// bounds a solid and its volume is exact, though it may touch itself along an edge or at
+    /// a vertex (see [`Topology::is_manifold`]).
     pub fn is_closed(&self) -> bool {
-        self.boundary_edges == 0 && self.non_manifold_edges == 0 && self.misoriented_edges == 0
+        self.boundary_edges == 0 && self.misoriented_edges == 0
     }
 
-    /// Closed, and every vertex a single fan: a 2-manifold without boundary.
+    /// Closed, every edge shared by exactly two triangles and every vertex a single fan: a
+    /// 2-manifold without boundary, as printers and modellers want.
     pub fn is_manifold(&self) -> bool {
-        self.is_closed() && self.non_manifold_vertices == 0 && self.degenerate_triangles == 0
+        self.is_closed()
+            && self.non_manifold_edges == 0
+            && self.non_manifold_vertices == 0
+            && self.degenerate_triangles == 0
     }
 
     /// A one-line account: `closed and manifold`, or what is wrong.
@@ -61,7 +68,7 @@ impl Topology {
             .map(|(n, what)| format!("{n} {what}"))
             .collect();
         let head = if self.is_closed() {
-            "closed, not manifold"
+            "closed but NOT manifold"
         } else {
             "NOT closed"
         };
@@ -89,11 +96,13 @@ pub fn check(mesh: &Mesh) -> Topology {
     directed.par_sort_unstable();
     for group in directed.chunk_by(|x, y| x.0 == y.0) {
         t.edges += 1;
+        let forward = group.iter().filter(|e| e.1).count();
         match group.len() {
             1 => t.boundary_edges += 1,
-            2 if group[0].1 == group[1].1 => t.misoriented_edges += 1,
-            2 => {}
-            _ => t.non_manifold_edges += 1,
+            n => {
+                t.misoriented_edges += usize::from(2 * forward != n);
+                t.non_manifold_edges += usize::from(n > 2);
+            }
         }
     }
     let n = mesh.positions.len();
@@ -208,6 +217,23 @@ mod tests {
         let f = check(&mesh(&flipped, 4));
         assert_eq!(f.misoriented_edges, 3);
         assert!(f.verdict().starts_with("NOT closed"), "{}", f.verdict());
+
+        // Two tetrahedra sharing edge 0-1: closed, but that edge has four triangles.
+        let mut hinged = TETRA.to_vec();
+        hinged.extend(
+            TETRA
+                .iter()
+                .map(|t| t.map(|v| if v <= 1 { v } else { v + 2 })),
+        );
+        let e = check(&mesh(&hinged, 6));
+        assert!(e.is_closed() && !e.is_manifold(), "{e:?}");
+        assert_eq!(e.non_manifold_edges, 1);
+        assert!(
+            e.verdict()
+                .starts_with("closed but NOT manifold: 1 edges of more than two"),
+            "{}",
+            e.verdict()
+        );
 
         // Two tetrahedra sharing vertex 0: closed, but pinched there.
         let mut pinched = TETRA.to_vec();
