@@ -255,23 +255,17 @@ fn a_flood_of_errors_stops_after_100_and_says_so() {
 }
 
 #[test]
+#[rustfmt::skip]
 fn animated_values_are_judged_by_the_checker_at_every_time() {
-    check(
-        r#"Scene(root: Sphere(radius: "sin(time)"))"#,
-        &["1:28: `radius` can reach -1 over time; it must stay above 0"],
-    );
-    check(
-        r#"Scene(root: Box(half_size: (1, "sin(time)", 1)))"#,
-        &["1:32: `half_size.y` can reach -1 over time; it must stay above 0"],
-    );
-    check(
-        r#"Scene(root: Round(radius: "sin(time)", child: Sphere(radius: 1)))"#,
-        &["1:27: `radius` can reach -1 over time; it must stay at least 0"],
-    );
-    check(
-        r#"Scene(root: Repeat(period: ("sin(time)", 0, 0), child: Sphere(radius: 0.1)))"#,
-        &["1:28: the x period can reach -1 over time; it must stay above 0"],
-    );
+    let expected = [
+        ("Sphere(radius: \"sin(time)\")", "1:28: `radius` can reach -1 over time; it must stay above 0"),
+        ("Box(half_size: (1, \"sin(time)\", 1))", "1:32: `half_size.y` can reach -1 over time; it must stay above 0"),
+        ("Round(radius: \"sin(time)\", child: Sphere(radius: 1))", "1:27: `radius` can reach -1 over time; it must stay at least 0"),
+        ("Repeat(period: (\"sin(time)\", 0, 0), child: Sphere(radius: 0.1))", "1:28: the x period can reach -1 over time; it must stay above 0"),
+    ];
+    for (root, error) in expected {
+        check(&format!("Scene(root: {root})"), &[error]);
+    }
     // An axis that is not repeated may have any period.
     check(
         r#"Scene(root: RepeatLimited(period: (2, "sin(time)", 0), count: (3, 1, 1), child: Sphere(radius: 0.1)))"#,
@@ -281,23 +275,29 @@ fn animated_values_are_judged_by_the_checker_at_every_time() {
 
 #[test]
 fn values_fixed_at_compile_time_must_not_use_time() {
-    let one = |extra: &str| format!("Scene(root: Sphere(radius: 1), {extra})");
-    check(
-        &one(r#"cameras: {"a": (position: (0, "time", 5))}"#),
-        &["1:58: `position` must be constant"],
-    );
-    check(
-        &one(r#"materials: {"m": (ambient: "0.1 * time")}"#),
-        &["1:59: `ambient` must be constant"],
-    );
-    check(
-        &one(r#"lights: [Point(position: (0, 5, 0), intensity: "1 + sin(time)")]"#),
-        &["1:79: `intensity` must be constant"],
-    );
-    check(
-        &one(r#"background: Gradient(top: (0, 0, "time"), bottom: 0)"#),
-        &["1:58: `top` must be constant"],
-    );
+    for (extra, expected) in [
+        (
+            r#"cameras: {"a": (position: (0, "time", 5))}"#,
+            "1:58: `position` must be constant",
+        ),
+        (
+            r#"materials: {"m": (ambient: "0.1 * time")}"#,
+            "1:59: `ambient` must be constant",
+        ),
+        (
+            r#"lights: [Point(position: (0, 5, 0), intensity: "1 + sin(time)")]"#,
+            "1:79: `intensity` must be constant",
+        ),
+        (
+            r#"background: Gradient(top: (0, 0, "time"), bottom: 0)"#,
+            "1:58: `top` must be constant",
+        ),
+    ] {
+        check(
+            &format!("Scene(root: Sphere(radius: 1), {extra})"),
+            &[expected],
+        );
+    }
 }
 
 #[test]
