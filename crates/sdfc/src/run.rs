@@ -24,6 +24,17 @@ pub fn compile_with(path: &str, accel: sdfc_ir::Accel) -> Result<sdfc_ir::Progra
     Ok(sdfc::Scene::load(path)?.compile(accel)?.into_program())
 }
 
+/// `--time` as given, refused unless it is a finite number of seconds.
+pub fn finite_time(time: f32) -> Result<f32, Failure> {
+    if time.is_finite() {
+        Ok(time)
+    } else {
+        Err(Failure::Plain(format!(
+            "--time must be a finite number, found {time}"
+        )))
+    }
+}
+
 /// Runs one command line.
 pub fn run(cli: Cli) -> Result<(), Failure> {
     match cli.command {
@@ -100,11 +111,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             albedo,
             point,
         } => {
-            if !time.is_finite() {
-                return Err(Failure::Plain(format!(
-                    "--time must be a finite number, found {time}"
-                )));
-            }
+            let time = finite_time(time)?;
             let program = compile_file(&file)?;
             let frame = Frame::new(&program, time);
             let line = |p: Vec3| {
@@ -176,11 +183,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             target,
             accel,
         } => {
-            if !time.is_finite() {
-                return Err(Failure::Plain(format!(
-                    "--time must be a finite number, found {time}"
-                )));
-            }
+            let time = finite_time(time)?;
             if let Some(s) = step_scale {
                 if !(s.is_finite() && s > 0.0) {
                     return Err(Failure::Plain(format!(
@@ -262,6 +265,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             Ok(())
         }
         Command::Bench { files, width, height, frames, device, accel, shader, time } => {
+            let time = finite_time(time)?;
             let accel = accel.get();
             let shader = match &shader {
                 Some(path) => Some(crate::bench::HandWritten::read(path)?),
