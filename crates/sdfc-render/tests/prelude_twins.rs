@@ -10,6 +10,7 @@
 mod common;
 
 use std::f32::consts::{FRAC_1_SQRT_2, FRAC_PI_2, FRAC_PI_4, PI};
+use std::sync::OnceLock;
 
 use glam::{Vec2, Vec3};
 use sdfc_codegen::prelude::{self, Item};
@@ -26,24 +27,19 @@ const NOT_TWINNED: &[(&str, &str)] = &[
         "Sample",
         "a struct, no formula (every sample_* row reads all its fields)",
     ),
-    // The items below call the generated sdf_scene, scene_span, scene_planes,
-    // scene_lights or scene_background, so they exist only inside a scene's shader; they
-    // are checked whole by gpu_vs_cpu.rs (images and step counts), shadows.rs and accel.rs.
+    // The shadow rays of the three kinds, of which task 5's module has one.
     (
-        "march",
-        "calls the generated scene (gpu_vs_cpu.rs, accel.rs)",
-    ),
-    ("scene_normal", "calls the generated scene (gpu_vs_cpu.rs)"),
-    (
-        "count_shadow_step",
-        "the step-statistics hook, called by shadow_ray (gpu_vs_cpu.rs step counts)",
-    ),
-    (
-        "shadow_ray",
+        "shadow_hard",
         "calls the generated scene (shadows.rs, gpu_vs_cpu.rs)",
     ),
-    ("shade_pixel", "calls the generated scene (gpu_vs_cpu.rs)"),
-    ("pixel_steps", "calls the generated scene (gpu_vs_cpu.rs)"),
+    (
+        "shadow_soft",
+        "calls the generated scene (shadows.rs, gpu_vs_cpu.rs)",
+    ),
+    (
+        "shadow_soft_improved",
+        "calls the generated scene (shadows.rs, gpu_vs_cpu.rs)",
+    ),
 ];
 
 /// What the constants the prelude reads are set to in the test shader (and passed to the
@@ -878,6 +874,157 @@ fn twins() -> Vec<Twin> {
 }
 
 /// The GPU; missing one fails the test unless SDFC_ALLOW_NO_GPU=1 (never honoured under CI).
+/// The scene that the items calling the generated scene code are checked in: task 5 (a
+/// torus standing on a plane, lit by a point light with soft shadows), with the default
+/// accelerations and so the variants they select.
+fn scene() -> &'static sdfc_ir::Program {
+    static SCENE: OnceLock<sdfc_ir::Program> = OnceLock::new();
+    SCENE.get_or_init(|| common::program("scenes/task5.ron"))
+}
+
+fn renderer() -> cpu::Renderer<'static> {
+    cpu::Renderer::new(scene(), 0.0)
+}
+
+/// A ray from `ro` towards `at` (6 inputs).
+fn ray_to(ro: [f32; 3], at: [f32; 3]) -> Vec<f32> {
+    let rd = (Vec3::from(at) - Vec3::from(ro)).normalize();
+    [ro, rd.to_array()].concat()
+}
+
+/// Rays at the torus's tube, its hole, the plane, and past everything into the sky.
+fn scene_rays() -> Vec<Vec<f32>> {
+    let eye = [0.0, 3.0, 12.0];
+    vec![
+        ray_to(eye, [3.0, 0.0, 0.0]),
+        ray_to(eye, [-3.0, 1.0, 0.0]),
+        ray_to(eye, [0.0, 3.0, 0.0]),
+        ray_to(eye, [0.0, 0.0, 0.0]),
+        ray_to(eye, [0.0, -1.0, 4.0]),
+        ray_to(eye, [8.0, -1.0, -6.0]),
+        ray_to(eye, [0.0, 6.0, 0.0]),
+        ray_to([20.0, 0.5, 0.0], [0.0, 0.5, 0.0]),
+    ]
+}
+
+/// A pixel of a 64x48 picture from above the torus's front: `frag`, resolution, eye,
+/// target, fov and view mode (12 inputs).
+fn pixel(frag: [f32; 2], view: sdfc_render::View) -> Vec<f32> {
+    [
+        &frag[..],
+        &[64.0, 48.0],
+        &[0.0, 3.0, 12.0],
+        &[0.0, 0.0, 0.0],
+        &[0.8, int(view.mode())],
+    ]
+    .concat()
+}
+
+/// The CPU's `shade_pixel` on the inputs of [`pixel`]: colour and primary steps.
+fn cpu_pixel(a: &[f32]) -> ([f32; 4], f32) {
+    let req = sdfc_render::Request {
+        width: a[2] as u32,
+        height: a[3] as u32,
+        camera: sdfc_ir::Camera {
+            position: v3(a, 4).to_array(),
+            target: v3(a, 7).to_array(),
+            fov_y: a[10],
+        },
+        time: 0.0,
+        view: if bits(a[11]) == 1 {
+            sdfc_render::View::Steps
+        } else {
+            sdfc_render::View::Shaded
+        },
+    };
+    let (colour, steps, _) = renderer().shade_pixel(v2(a, 0), &req);
+    (colour, steps)
+}
+
+/// Pixels on the tube, the plane, the plane in the torus's shadow, the sky, and an edge-free
+/// spot of each in the step view.
+fn scene_pixels() -> Vec<Vec<f32>> {
+    use sdfc_render::View::{Shaded, Steps};
+    [
+        ([44.5, 20.5], Shaded),
+        ([20.5, 22.5], Shaded),
+        ([32.5, 40.5], Shaded),
+        ([5.5, 44.5], Shaded),
+        ([32.5, 2.5], Shaded),
+        ([44.5, 20.5], Steps),
+        ([32.5, 40.5], Steps),
+        ([32.5, 2.5], Steps),
+    ]
+    .into_iter()
+    .map(|(frag, view)| pixel(frag, view))
+    .collect()
+}
+
+/// Step counts may differ by one where a distance lands on the hit threshold.
+const STEPS: Tol = Tol { abs: 1.0, rel: 0.0 };
+
+/// Prelude items that call the generated scene code, checked inside [`scene`]'s shader
+/// against the CPU renderer's methods.
+fn scene_twins() -> Vec<Twin> {
+    vec![
+        Twin {
+            item: "march",
+            gpu: "o1(march(v3(0), v3(3), 0.0).x)",
+            cpu: |a| vec![renderer().march(v3(a, 0), v3(a, 3), 0.0).0],
+            cases: scene_rays(),
+            tol: Tol {
+                abs: 1e-3,
+                rel: 1e-4,
+            },
+        },
+        Twin {
+            item: "march",
+            gpu: "o1(march(v3(0), v3(3), 0.0).y)",
+            cpu: |a| vec![renderer().march(v3(a, 0), v3(a, 3), 0.0).1],
+            cases: scene_rays(),
+            tol: STEPS,
+        },
+        Twin {
+            item: "scene_normal",
+            gpu: "o3(scene_normal(v3(0)))",
+            cpu: |a| renderer().normal(v3(a, 0)).to_array().to_vec(),
+            cases: [
+                [4.0, 0.0, 0.0],
+                [0.0, 4.0, 0.0],
+                [3.0, 0.0, 1.0],
+                [-2.3, -0.7, 0.5],
+                [0.0, -1.0, 5.0],
+                [7.0, -1.0, -3.0],
+            ]
+            .into_iter()
+            .map(|p| p.to_vec())
+            .collect(),
+            // Differences of nearby distances, divided by the small step.
+            tol: Tol {
+                abs: 2e-3,
+                rel: 0.0,
+            },
+        },
+        Twin {
+            item: "shade_pixel",
+            gpu: "shade_pixel(v2(0), v2(2), v3(4), v3(7), f(10), i(11))",
+            cpu: |a| cpu_pixel(a).0.to_vec(),
+            cases: scene_pixels(),
+            tol: Tol {
+                abs: 4e-3,
+                rel: 0.0,
+            },
+        },
+        Twin {
+            item: "pixel_steps",
+            gpu: "o1(pixel_steps(v2(0), v2(2), v3(4), v3(7), f(10)))",
+            cpu: |a| vec![cpu_pixel(a).1],
+            cases: scene_pixels(),
+            tol: STEPS,
+        },
+    ]
+}
+
 fn gpu() -> Option<(wgpu::Device, wgpu::Queue)> {
     let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
         backends: wgpu::Backends::from_env().unwrap_or(wgpu::Backends::PRIMARY),
@@ -903,11 +1050,9 @@ fn gpu() -> Option<(wgpu::Device, wgpu::Queue)> {
     }
 }
 
-/// The compute shader that evaluates `twin.gpu` once per case: the inputs as raw 32-bit words
-/// (so integer inputs keep their bits), one vec4 out per case.
-fn shader(twin: &Twin, arity: usize, n: usize) -> String {
-    // The item and what it uses, in prelude order, as codegen picks them; untagged only,
-    // since every twinned item has one form.
+/// The prelude items `twin.gpu` calls, in prelude order as codegen picks them (untagged only,
+/// since every such item has one form), with the constants they read.
+fn prelude_body(twin: &Twin) -> String {
     let items: Vec<&Item> = prelude::needed(Lang::Wgsl, twin.gpu, &[]);
     assert!(
         items.iter().any(|i| i.name == twin.item),
@@ -927,9 +1072,32 @@ fn sm(s: Sample) -> vec4<f32> { return vec4<f32>(s.ambient, s.diffuse, s.specula
         );
     }
     format!(
-        "const MAX_DISTANCE: f32 = {MAX_DISTANCE:?};
-const HIT_EPSILON: f32 = {HIT_EPSILON:?};
-@group(0) @binding(0) var<storage, read> twin_in: array<u32>;
+        "const MAX_DISTANCE: f32 = {MAX_DISTANCE:?};\nconst HIT_EPSILON: f32 = {HIT_EPSILON:?};\n{prelude}"
+    )
+}
+
+/// [`scene`]'s whole generated module (the step-statistics one, which also has
+/// `pixel_steps`), its uniform block moved off the bindings the twin shader takes.
+fn scene_body(twin: &Twin) -> String {
+    let module = sdfc_codegen::generate_with_steps(scene()).unwrap();
+    let moved = module.replace(
+        "@group(0) @binding(0) var<uniform> u",
+        "@group(0) @binding(2) var<uniform> u",
+    );
+    assert_ne!(moved, module, "the generated module's uniform block moved");
+    assert!(
+        moved.contains(&format!("fn {}(", twin.item)),
+        "{}: not in the scene's module",
+        twin.item
+    );
+    moved
+}
+
+/// The compute shader that evaluates `twin.gpu` once per case after `body`: the inputs as
+/// raw 32-bit words (so integer inputs keep their bits), one vec4 out per case.
+fn shader(twin: &Twin, body: &str, arity: usize, n: usize) -> String {
+    format!(
+        "@group(0) @binding(0) var<storage, read> twin_in: array<u32>;
 @group(0) @binding(1) var<storage, read_write> twin_out: array<vec4<f32>>;
 var<private> twin_base: u32;
 fn f(k: u32) -> f32 {{ return bitcast<f32>(twin_in[twin_base + k]); }}
@@ -940,7 +1108,7 @@ fn o1(x: f32) -> vec4<f32> {{ return vec4<f32>(x, 0.0, 0.0, 0.0); }}
 fn o2(x: vec2<f32>) -> vec4<f32> {{ return vec4<f32>(x, 0.0, 0.0); }}
 fn o3(x: vec3<f32>) -> vec4<f32> {{ return vec4<f32>(x, 0.0); }}
 
-{prelude}
+{body}
 @compute @workgroup_size(64)
 fn main(@builtin(global_invocation_id) id: vec3<u32>) {{
     if (id.x >= {n}u) {{
@@ -957,7 +1125,12 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {{
 }
 
 /// `twin.gpu` on every case, on the GPU.
-fn run_on_gpu(device: &wgpu::Device, queue: &wgpu::Queue, twin: &Twin) -> Vec<[f32; 4]> {
+fn run_on_gpu(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    twin: &Twin,
+    body: &str,
+) -> Vec<[f32; 4]> {
     let arity = twin.cases[0].len();
     assert!(
         twin.cases.iter().all(|c| c.len() == arity),
@@ -965,7 +1138,7 @@ fn run_on_gpu(device: &wgpu::Device, queue: &wgpu::Queue, twin: &Twin) -> Vec<[f
         twin.item
     );
     let n = twin.cases.len();
-    let source = shader(twin, arity, n);
+    let source = shader(twin, body, arity, n);
     if let Err(e) = sdfc_codegen::validate::wgsl_at(&source, twin.item) {
         panic!(
             "{}: the twin shader is invalid:\n{}\n{source}",
@@ -1055,8 +1228,10 @@ fn agree(gpu: f32, cpu: f32, tol: Tol) -> bool {
 fn every_twinned_prelude_item_agrees_with_its_cpu_twin_on_the_gpu() {
     let Some((device, queue)) = gpu() else { return };
     let mut failures = vec![];
-    for twin in twins() {
-        let gpu = run_on_gpu(&device, &queue, &twin);
+    let pure = twins().into_iter().map(|t| (prelude_body(&t), t));
+    let in_scene = scene_twins().into_iter().map(|t| (scene_body(&t), t));
+    for (body, twin) in pure.chain(in_scene) {
+        let gpu = run_on_gpu(&device, &queue, &twin, &body);
         for (case, got) in twin.cases.iter().zip(&gpu) {
             let want = (twin.cpu)(case);
             let got = &got[..want.len()];
@@ -1115,7 +1290,9 @@ fn may_go_untwinned(name: &str) -> bool {
 
 #[test]
 fn every_prelude_item_is_twinned_or_excused() {
-    let twinned: Vec<&str> = twins().iter().map(|t| t.item).collect();
+    let pure: Vec<&str> = twins().iter().map(|t| t.item).collect();
+    let twinned: Vec<&str> =
+        [pure.clone(), scene_twins().iter().map(|t| t.item).collect()].concat();
     let excused: Vec<&str> = NOT_TWINNED.iter().map(|(n, _)| *n).collect();
     let mut names: Vec<&str> = prelude::items(Lang::Wgsl)
         .iter()
@@ -1150,7 +1327,7 @@ fn every_prelude_item_is_twinned_or_excused() {
     // Twinned items must have one form: the shader takes untagged items only.
     for item in prelude::items(Lang::Wgsl) {
         assert!(
-            item.tag.is_empty() || !twinned.contains(&item.name.as_str()),
+            item.tag.is_empty() || !pure.contains(&item.name.as_str()),
             "`{}` has variants; twin each through its tag",
             item.name
         );
