@@ -62,8 +62,7 @@ export function createUi({ state, canvas, editor, view, version, load, share, re
   });
   $("share").addEventListener("click", async () => {
     const link = await share();
-    await navigator.clipboard?.writeText(link).catch(() => {});
-    status(`link copied (${link.length} characters)`);
+    status((await copyText(link)) ? `link copied (${link.length} characters)` : `the link is in the address bar (${link.length} characters)`);
   });
 
   let tab = "glsl300es";
@@ -87,8 +86,8 @@ export function createUi({ state, canvas, editor, view, version, load, share, re
     });
   }
   $("copy").addEventListener("click", async () => {
-    await navigator.clipboard.writeText($("shader").textContent);
-    status(`copied the ${tab} shader`);
+    const copied = await copyText($("shader").textContent);
+    status(copied ? `copied the ${tab} shader` : "the browser refused the clipboard: select the text and copy it");
   });
   $("eval").addEventListener("submit", (e) => {
     e.preventDefault();
@@ -120,6 +119,16 @@ export function createUi({ state, canvas, editor, view, version, load, share, re
       $("fps").textContent = state.stats.fps == null ? "– fps" : `${state.stats.fps.toFixed(1)} fps at ${canvas.width}×${canvas.height}`;
     },
   };
+}
+
+/** Puts `text` on the clipboard; false where the browser refuses (an insecure origin, say). */
+async function copyText(text) {
+  try {
+    await navigator.clipboard.writeText(text);
+    return true;
+  } catch {
+    return false;
+  }
 }
 
 function stem(file) {
