@@ -177,8 +177,8 @@ impl<'a> Renderer<'a> {
     }
 
     /// How much of a light at distance `maxt` along `rd` reaches `ro` (0 = fully shadowed),
-    /// and the steps the shadow ray took: the prelude's `shadow_hard`, `shadow_soft` and
-    /// `shadow_soft_improved`, in the variant the program's accelerations select.
+    /// and the steps the shadow ray took: the prelude's `shadow_ray` for each kind of shadow,
+    /// with `SHADOW_EXIT` as the program's accelerations set it.
     pub fn shadow(&self, mode: Shadow, ro: Vec3, rd: Vec3, maxt: f32) -> (f32, u32) {
         let eps = self.program.settings.epsilon;
         let exit = self.program.accel.shadow_exit;
