@@ -124,6 +124,14 @@ impl Core {
             .contains(wgpu::Features::TIMESTAMP_QUERY)
     }
 
+    /// Whether the device can render into `format` targets.
+    pub fn renders(&self, format: wgpu::TextureFormat) -> bool {
+        self.adapter
+            .get_texture_format_features(format)
+            .allowed_usages
+            .contains(wgpu::TextureUsages::RENDER_ATTACHMENT)
+    }
+
     /// The largest side of an image the device renders.
     pub fn max_side(&self) -> u32 {
         self.device.limits().max_texture_dimension_2d

@@ -37,14 +37,24 @@ const STEPS: wgpu::TextureFormat = wgpu::TextureFormat::Rg32Float;
 const WAIT: Option<std::time::Duration> = None;
 
 impl Gpu {
-    /// Opens the best adapter wgpu finds (hardware first, then software such as lavapipe).
+    /// Opens the best adapter wgpu finds (hardware first, then software such as lavapipe) that
+    /// can render both the picture and the step counts.
     pub fn new() -> Result<Gpu, RenderError> {
         let core = adapter::first_backend(|backends| {
             let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
                 backends,
                 ..wgpu::InstanceDescriptor::new_without_display_handle()
             });
-            Core::open(&instance, None)
+            let core = Core::open(&instance, None)?;
+            // Downlevel OpenGL cannot render float targets: there is no headless GPU there,
+            // and `--device auto` goes on to the CPU renderer.
+            if !core.renders(STEPS) {
+                return Err(RenderError::NoAdapter(format!(
+                    "{} cannot render the step counts' {STEPS:?} target",
+                    core.describe()
+                )));
+            }
+            Ok(core)
         })?;
         let interface = Interface::new(&core.device);
         Ok(Gpu { core, interface })
