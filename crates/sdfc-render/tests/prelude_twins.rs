@@ -15,6 +15,7 @@ use std::sync::OnceLock;
 use glam::{Vec2, Vec3};
 use sdfc_codegen::prelude::{self, Item};
 use sdfc_codegen::print::Lang;
+use sdfc_ir::Shadow;
 use sdfc_ir::eval::{self, Surface};
 use sdfc_ir::lipschitz::{Stretch, corrected};
 use sdfc_render::{camera, cpu};
@@ -27,18 +28,9 @@ const NOT_TWINNED: &[(&str, &str)] = &[
         "Sample",
         "a struct, no formula (every sample_* row reads all its fields)",
     ),
-    // The shadow rays of the three kinds, of which task 5's module has one.
     (
-        "shadow_hard",
-        "calls the generated scene (shadows.rs, gpu_vs_cpu.rs)",
-    ),
-    (
-        "shadow_soft",
-        "calls the generated scene (shadows.rs, gpu_vs_cpu.rs)",
-    ),
-    (
-        "shadow_soft_improved",
-        "calls the generated scene (shadows.rs, gpu_vs_cpu.rs)",
+        "count_shadow_step",
+        "the step-statistics hook, called by shadow_ray (gpu_vs_cpu.rs step counts)",
     ),
 ];
 
@@ -71,9 +63,10 @@ const TRANSCENDENTAL: Tol = Tol {
 struct Twin {
     /// The prelude item (its dependencies are pulled in the way codegen does).
     item: &'static str,
-    /// A WGSL expression of type vec4<f32> calling the item on the case's inputs: `f(k)` is
-    /// input k as f32, `i(k)` its bits as i32, `v2(k)`/`v3(k)` the vectors from input k on;
-    /// `o1`..`o3` widen a result to vec4.
+    /// A WGSL expression of type mat2x4<f32> (eight numbers) calling the item on the case's
+    /// inputs: `f(k)` is input k as f32, `i(k)` its bits as i32, `v2(k)`/`v3(k)` the vectors
+    /// from input k on, `smp(k)` a Sample from inputs k..k + 8; `o1`..`o4` widen a scalar or
+    /// vector result and `os` a Sample.
     gpu: &'static str,
     /// The CPU twin on the same inputs; its length is how many components are compared.
     cpu: fn(&[f32]) -> Vec<f32>,
@@ -114,16 +107,19 @@ fn sample(a: &[f32], k: usize) -> eval::Sample {
     }
 }
 
-/// A sample's distance and albedo (the shader's `sd`).
-fn distance_albedo(s: eval::Sample) -> Vec<f32> {
-    let c = s.surface.albedo;
-    vec![s.d, c.x, c.y, c.z]
-}
-
-/// A sample's lighting coefficients (the shader's `sm`).
-fn coefficients(s: eval::Sample) -> Vec<f32> {
+/// A sample's eight numbers in the order the shader's `os` writes them.
+fn sample_out(s: eval::Sample) -> Vec<f32> {
     let c = s.surface;
-    vec![c.ambient, c.diffuse, c.specular, c.shininess]
+    vec![
+        s.d,
+        c.albedo.x,
+        c.albedo.y,
+        c.albedo.z,
+        c.ambient,
+        c.diffuse,
+        c.specular,
+        c.shininess,
+    ]
 }
 
 /// Pairs of samples (16 inputs) at distances da and db: apart either way, tied, both
@@ -521,80 +517,39 @@ fn twins() -> Vec<Twin> {
         },
         Twin {
             item: "sample_union",
-            gpu: "sd(sample_union(smp(0), smp(8)))",
-            cpu: |a| distance_albedo(eval::sample_union(sample(a, 0), sample(a, 8))),
-            cases: sample_pairs(),
-            tol: FLOAT,
-        },
-        Twin {
-            item: "sample_union",
-            gpu: "sm(sample_union(smp(0), smp(8)))",
-            cpu: |a| coefficients(eval::sample_union(sample(a, 0), sample(a, 8))),
+            gpu: "os(sample_union(smp(0), smp(8)))",
+            cpu: |a| sample_out(eval::sample_union(sample(a, 0), sample(a, 8))),
             cases: sample_pairs(),
             tol: FLOAT,
         },
         Twin {
             item: "sample_intersection",
-            gpu: "sd(sample_intersection(smp(0), smp(8)))",
-            cpu: |a| distance_albedo(eval::sample_intersection(sample(a, 0), sample(a, 8))),
-            cases: sample_pairs(),
-            tol: FLOAT,
-        },
-        Twin {
-            item: "sample_intersection",
-            gpu: "sm(sample_intersection(smp(0), smp(8)))",
-            cpu: |a| coefficients(eval::sample_intersection(sample(a, 0), sample(a, 8))),
+            gpu: "os(sample_intersection(smp(0), smp(8)))",
+            cpu: |a| sample_out(eval::sample_intersection(sample(a, 0), sample(a, 8))),
             cases: sample_pairs(),
             tol: FLOAT,
         },
         Twin {
             item: "sample_difference",
-            gpu: "sd(sample_difference(smp(0), smp(8)))",
-            cpu: |a| distance_albedo(eval::sample_difference(sample(a, 0), sample(a, 8))),
-            cases: sample_pairs(),
-            tol: FLOAT,
-        },
-        Twin {
-            item: "sample_difference",
-            gpu: "sm(sample_difference(smp(0), smp(8)))",
-            cpu: |a| coefficients(eval::sample_difference(sample(a, 0), sample(a, 8))),
+            gpu: "os(sample_difference(smp(0), smp(8)))",
+            cpu: |a| sample_out(eval::sample_difference(sample(a, 0), sample(a, 8))),
             cases: sample_pairs(),
             tol: FLOAT,
         },
         Twin {
             item: "sample_smooth",
-            gpu: "sd(sample_smooth(smp(0), smp(8), f(16), f(17), f(18)))",
+            gpu: "os(sample_smooth(smp(0), smp(8), f(16), f(17), f(18)))",
             cpu: |a| {
                 let s = eval::sample_smooth(sample(a, 0), sample(a, 8), a[16], a[17], a[18]);
-                distance_albedo(s)
-            },
-            cases: smooth_cases(),
-            tol: FLOAT,
-        },
-        Twin {
-            item: "sample_smooth",
-            gpu: "sm(sample_smooth(smp(0), smp(8), f(16), f(17), f(18)))",
-            cpu: |a| {
-                let s = eval::sample_smooth(sample(a, 0), sample(a, 8), a[16], a[17], a[18]);
-                coefficients(s)
+                sample_out(s)
             },
             cases: smooth_cases(),
             tol: FLOAT,
         },
         Twin {
             item: "with_distance",
-            gpu: "sd(with_distance(smp(0), f(8)))",
-            cpu: |a| distance_albedo(eval::with_distance(sample(a, 0), a[8])),
-            cases: sample_pairs()
-                .into_iter()
-                .map(|c| c[..9].to_vec())
-                .collect(),
-            tol: FLOAT,
-        },
-        Twin {
-            item: "with_distance",
-            gpu: "sm(with_distance(smp(0), f(8)))",
-            cpu: |a| coefficients(eval::with_distance(sample(a, 0), a[8])),
+            gpu: "os(with_distance(smp(0), f(8)))",
+            cpu: |a| sample_out(eval::with_distance(sample(a, 0), a[8])),
             cases: sample_pairs()
                 .into_iter()
                 .map(|c| c[..9].to_vec())
@@ -1007,7 +962,7 @@ fn scene_twins() -> Vec<Twin> {
         },
         Twin {
             item: "shade_pixel",
-            gpu: "shade_pixel(v2(0), v2(2), v3(4), v3(7), f(10), i(11))",
+            gpu: "o4(shade_pixel(v2(0), v2(2), v3(4), v3(7), f(10), i(11)))",
             cpu: |a| cpu_pixel(a).0.to_vec(),
             cases: scene_pixels(),
             tol: Tol {
@@ -1021,6 +976,50 @@ fn scene_twins() -> Vec<Twin> {
             cpu: |a| vec![cpu_pixel(a).1],
             cases: scene_pixels(),
             tol: STEPS,
+        },
+        Twin {
+            item: "shadow_ray",
+            gpu: "o1(shadow_ray(v3(0), v3(3), f(6), f(7), i(8)))",
+            cpu: |a| {
+                let mode = match bits(a[8]) {
+                    0 => Shadow::Hard,
+                    kind => Shadow::Soft {
+                        k: a[7],
+                        improved: kind == 2,
+                    },
+                };
+                vec![renderer().shadow(mode, v3(a, 0), v3(a, 3), a[6]).0]
+            },
+            // Lit ground, the tube's shadow, penumbrae of several depths, and a ray from
+            // the tube's front face.
+            cases: [
+                [0.0, -0.99, 6.0],
+                [-1.0, -0.99, -2.0],
+                [-6.0, -0.99, -6.0],
+                [-5.5, -0.99, -5.5],
+                [-5.0, -0.99, 0.0],
+                [-2.0, -0.99, -1.0],
+                [-4.0, -0.99, 0.5],
+                [4.0, 0.0, 1.05],
+            ]
+            .into_iter()
+            .flat_map(|p| {
+                let light = Vec3::new(6.0, 12.0, 8.0);
+                let to = light - Vec3::from(p);
+                [0, 1, 2].map(|kind| {
+                    [
+                        p.to_vec(),
+                        to.normalize().to_array().to_vec(),
+                        vec![to.length(), 8.0, int(kind)],
+                    ]
+                    .concat()
+                })
+            })
+            .collect(),
+            tol: Tol {
+                abs: 2e-3,
+                rel: 1e-3,
+            },
         },
     ]
 }
@@ -1066,8 +1065,9 @@ fn prelude_body(twin: &Twin) -> String {
             "fn smp(k: u32) -> Sample {
     return Sample(f(k), v3(k + 1u), f(k + 4u), f(k + 5u), f(k + 6u), f(k + 7u));
 }
-fn sd(s: Sample) -> vec4<f32> { return vec4<f32>(s.d, s.albedo); }
-fn sm(s: Sample) -> vec4<f32> { return vec4<f32>(s.ambient, s.diffuse, s.specular, s.shininess); }
+fn os(s: Sample) -> mat2x4<f32> {
+    return mat2x4<f32>(vec4<f32>(s.d, s.albedo), vec4<f32>(s.ambient, s.diffuse, s.specular, s.shininess));
+}
 ",
         );
     }
@@ -1094,19 +1094,20 @@ fn scene_body(twin: &Twin) -> String {
 }
 
 /// The compute shader that evaluates `twin.gpu` once per case after `body`: the inputs as
-/// raw 32-bit words (so integer inputs keep their bits), one vec4 out per case.
+/// raw 32-bit words (so integer inputs keep their bits), eight numbers out per case.
 fn shader(twin: &Twin, body: &str, arity: usize, n: usize) -> String {
     format!(
         "@group(0) @binding(0) var<storage, read> twin_in: array<u32>;
-@group(0) @binding(1) var<storage, read_write> twin_out: array<vec4<f32>>;
+@group(0) @binding(1) var<storage, read_write> twin_out: array<mat2x4<f32>>;
 var<private> twin_base: u32;
 fn f(k: u32) -> f32 {{ return bitcast<f32>(twin_in[twin_base + k]); }}
 fn i(k: u32) -> i32 {{ return bitcast<i32>(twin_in[twin_base + k]); }}
 fn v2(k: u32) -> vec2<f32> {{ return vec2<f32>(f(k), f(k + 1u)); }}
 fn v3(k: u32) -> vec3<f32> {{ return vec3<f32>(f(k), f(k + 1u), f(k + 2u)); }}
-fn o1(x: f32) -> vec4<f32> {{ return vec4<f32>(x, 0.0, 0.0, 0.0); }}
-fn o2(x: vec2<f32>) -> vec4<f32> {{ return vec4<f32>(x, 0.0, 0.0); }}
-fn o3(x: vec3<f32>) -> vec4<f32> {{ return vec4<f32>(x, 0.0); }}
+fn o4(x: vec4<f32>) -> mat2x4<f32> {{ return mat2x4<f32>(x, vec4<f32>(0.0)); }}
+fn o1(x: f32) -> mat2x4<f32> {{ return o4(vec4<f32>(x, 0.0, 0.0, 0.0)); }}
+fn o2(x: vec2<f32>) -> mat2x4<f32> {{ return o4(vec4<f32>(x, 0.0, 0.0)); }}
+fn o3(x: vec3<f32>) -> mat2x4<f32> {{ return o4(vec4<f32>(x, 0.0)); }}
 
 {body}
 @compute @workgroup_size(64)
@@ -1130,7 +1131,7 @@ fn run_on_gpu(
     queue: &wgpu::Queue,
     twin: &Twin,
     body: &str,
-) -> Vec<[f32; 4]> {
+) -> Vec<[f32; 8]> {
     let arity = twin.cases[0].len();
     assert!(
         twin.cases.iter().all(|c| c.len() == arity),
@@ -1165,7 +1166,7 @@ fn run_on_gpu(
         mapped_at_creation: false,
     });
     queue.write_buffer(&input, 0, bytemuck::cast_slice(&words));
-    let out_size = (n * 16) as u64;
+    let out_size = (n * 32) as u64;
     let output = device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("twin outputs"),
         size: out_size,
@@ -1210,7 +1211,7 @@ fn run_on_gpu(
         .expect("poll");
     rx.recv().unwrap().expect("map the readback");
     let bytes = readback.slice(..).get_mapped_range().unwrap().to_vec();
-    bytemuck::cast_slice::<u8, [f32; 4]>(&bytes).to_vec()
+    bytemuck::cast_slice::<u8, [f32; 8]>(&bytes).to_vec()
 }
 
 /// Whether `gpu` and `cpu` agree within `tol` (NaN agrees with NaN, infinities by sign).
