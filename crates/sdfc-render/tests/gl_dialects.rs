@@ -111,7 +111,9 @@ mod host {
                     &[egl::ATTRIB_NONE],
                 )
             }
-            .map_err(|e| format!("no surfaceless EGL display (EGL_MESA_platform_surfaceless): {e}"))?;
+            .map_err(|e| {
+                format!("no surfaceless EGL display (EGL_MESA_platform_surfaceless): {e}")
+            })?;
             egl.initialize(display)
                 .map_err(|e| format!("eglInitialize: {e}"))?;
             let (renderable, bind, version) = match api {
