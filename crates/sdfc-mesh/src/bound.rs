@@ -1,4 +1,5 @@
-//! The region to mesh when none is given: the shape's conservative bound.
+//! What to mesh: a definition's node, and the region when none is given (the shape's
+//! conservative bound).
 
 use sdfc_ir::Program;
 use sdfc_ir::bounds::Bounds;
@@ -17,4 +18,9 @@ pub fn bound(program: &Program, node: N) -> Option<Region> {
     let size = (0..3).map(|i| b.hi[i] - b.lo[i]).fold(0.0f32, f32::max);
     let b = b.expand(size * 1e-3);
     Some(Region { lo: b.lo, hi: b.hi })
+}
+
+/// The node of the definition called `name`, if the scene has one.
+pub fn definition(program: &Program, name: &str) -> Option<N> {
+    program.defs.iter().find(|d| d.name == name).map(|d| d.node)
 }

@@ -18,7 +18,7 @@ mod quads;
 pub mod topology;
 pub mod write;
 
-pub use bound::bound;
+pub use bound::{bound, definition};
 pub use field::{Clipped, Field, SceneField};
 pub use grid::{Grid, GridError, Resolution};
 pub use mesh::{Mesh, Stats};

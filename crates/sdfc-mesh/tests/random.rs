@@ -56,16 +56,11 @@ fn shape() -> impl Strategy<Value = String> {
     })
 }
 
-/// The number of cases: `default`, or `PROPTEST_CASES` for a long exploration run.
-fn cases(default: u32) -> u32 {
-    std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default)
-}
-
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(cases(48)))]
+    // 48 cases in CI; PROPTEST_CASES=400 (say) for a longer exploration.
+    #![proptest_config(ProptestConfig::with_cases(
+        std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(48)
+    ))]
 
     #[test]
     fn random_scenes_mesh_closed_on_the_surface(root in shape(), seed in 0u64..1000) {

@@ -19,14 +19,7 @@ fn check(
 ) {
     let program = common::program_file(path);
     let node = match def {
-        Some(name) => {
-            program
-                .defs
-                .iter()
-                .find(|d| d.name == name)
-                .expect("the definition")
-                .node
-        }
+        Some(name) => sdfc_mesh::definition(&program, name).expect("the definition"),
         None => program.root,
     };
     let region = region

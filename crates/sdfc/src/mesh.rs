@@ -112,21 +112,14 @@ fn plain(message: String) -> Failure {
 
 /// The node of the definition called `name`.
 fn definition(program: &sdfc_ir::Program, name: &str) -> Result<sdfc_ir::node::N, Failure> {
-    if let Some(d) = program.defs.iter().find(|d| d.name == name) {
-        return Ok(d.node);
+    if let Some(node) = sdfc_mesh::definition(program, name) {
+        return Ok(node);
     }
     let names: Vec<&str> = program.defs.iter().map(|d| d.name.as_str()).collect();
     let known = if names.is_empty() {
         "the scene has no definitions".to_string()
     } else {
-        format!(
-            "expected one of {}",
-            names
-                .iter()
-                .map(|n| format!("`{n}`"))
-                .collect::<Vec<_>>()
-                .join(", ")
-        )
+        format!("expected one of `{}`", names.join("`, `"))
     };
     let hint = sdfc_scene::did_you_mean(name, &names)
         .map(|n| format!("; did you mean `{n}`?"))
