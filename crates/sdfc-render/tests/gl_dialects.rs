@@ -1,12 +1,13 @@
-//! The GLSL 3.30 core and ES 3.00 shaders draw the CPU renderer's picture. Each task scene's
-//! fragment shader and its full-screen-triangle vertex shader run on Mesa's OpenGL (llvmpipe
-//! in CI) in a surfaceless EGL context, fed the uniforms docs/host-interface.md documents;
-//! the pixels read back must match the CPU image within the GPU/CPU tolerance. (WGSL and GLSL
-//! 4.50 are drawn through wgpu in gpu_vs_cpu.rs.)
+//! The GLSL 3.30 core, ES 3.00 and Shadertoy shaders draw the CPU renderer's picture. Each
+//! task scene's fragment shader and its full-screen-triangle vertex shader run on Mesa's
+//! OpenGL (llvmpipe in CI) in a surfaceless EGL context, fed the uniforms
+//! docs/host-interface.md documents (Shadertoy's own for its target); the pixels read back
+//! must match the CPU image within the GPU/CPU tolerance. (WGSL and GLSL 4.50 are drawn
+//! through wgpu in gpu_vs_cpu.rs.)
 
 mod common;
 
-use sdfc_codegen::Stage;
+use sdfc_codegen::{Stage, Target};
 use sdfc_render::compare::compare;
 use sdfc_render::{View, cpu};
 
@@ -45,6 +46,43 @@ fn check(api: Api) {
             let d = compare(&image, &reference.rgba);
             assert!(d.within_tolerance(), "{scene} {view:?} {api:?}: {d:?}");
         }
+    }
+}
+
+/// What Shadertoy wraps a shader in (WebGL2): its inputs before `mainImage`, and a `main`
+/// that calls it for each pixel after.
+const SHADERTOY_BEFORE: &str = "#version 300 es
+precision highp float;
+precision highp int;
+uniform vec3 iResolution;
+uniform float iTime;
+uniform vec4 iMouse;
+out vec4 shadertoy_colour;
+";
+const SHADERTOY_AFTER: &str = "
+void main() {
+    mainImage(shadertoy_colour, gl_FragCoord.xy);
+}
+";
+
+#[test]
+fn shadertoy_renders_the_cpu_picture_as_shadertoy_runs_it() {
+    let Some(gl) = open(Api::Gles3) else { return };
+    for i in 1..=6 {
+        let scene = format!("scenes/task{i}.ron");
+        let p = common::program(&scene);
+        let image = sdfc_codegen::generate(&p, Target::Shadertoy, Stage::Fragment).unwrap();
+        let vertex = sdfc_codegen::generate(&p, Target::Glsl300es, Stage::Vertex).unwrap();
+        let program = gl
+            .program(
+                &vertex,
+                &format!("{SHADERTOY_BEFORE}{image}{SHADERTOY_AFTER}"),
+            )
+            .unwrap_or_else(|e| panic!("{scene} Shadertoy: {e}"));
+        // Its camera is the scene's screenshot camera while the mouse is up (iMouse zero).
+        let req = common::request(&p, 96, 72, 0.4, View::Shaded);
+        let d = compare(&gl.draw(&program, &req), &cpu::render(&p, &req).rgba);
+        assert!(d.within_tolerance(), "{scene} Shadertoy: {d:?}");
     }
 }
 
@@ -264,6 +302,10 @@ mod host {
                 gl.uniform_3_f32_slice(at("u_camera_target").as_ref(), &c.target);
                 gl.uniform_1_f32(at("u_fov_y").as_ref(), c.fov_y);
                 gl.uniform_1_i32(at("u_view_mode").as_ref(), req.view.mode());
+                // Shadertoy's inputs, for its target (no location, no effect, elsewhere).
+                gl.uniform_3_f32(at("iResolution").as_ref(), w as f32, h as f32, 1.0);
+                gl.uniform_1_f32(at("iTime").as_ref(), req.time);
+                gl.uniform_4_f32(at("iMouse").as_ref(), 0.0, 0.0, 0.0, 0.0);
                 gl.draw_arrays(glow::TRIANGLES, 0, 3);
                 gl.read_pixels(
                     0,
