@@ -198,12 +198,19 @@ mod tests {
     #[test]
     fn every_name_is_a_prelude_item_of_both_languages() {
         for lang in [Lang::Wgsl, Lang::Glsl] {
+            let mut last = 0;
             for name in Name::ALL {
-                assert!(
-                    items(lang).iter().any(|i| i.name == name.as_str()),
-                    "{name:?} names `{}`, which the {lang:?} prelude lacks",
-                    name.as_str()
-                );
+                let at = items(lang)
+                    .iter()
+                    .position(|i| i.name == name.as_str())
+                    .unwrap_or_else(|| {
+                        panic!(
+                            "{name:?} names `{}`, which the {lang:?} prelude lacks",
+                            name.as_str()
+                        )
+                    });
+                assert!(at >= last, "{name:?} is out of prelude order");
+                last = at;
             }
         }
     }

@@ -65,7 +65,7 @@ impl Distances<'_, '_> {
         }
         body.append(&mut b.stmts);
         body.push(St::Return(Ex::var(best)));
-        let (name, _) = self.module.helper_name(Helper::Bounds);
+        let (name, _) = self.module.name_helper(Helper::Bounds);
         let f = Function {
             doc: vec![format!(
                 "min(best, a union of {} children), skipping the {boxes} boxed ones while their box is farther than the best distance so far.",

@@ -210,7 +210,7 @@ impl Distances<'_, '_> {
         let mut b = Body::default();
         let value = self.dist(&mut b, child, &Ex::var("p"), own_def);
         b.stmts.push(St::Return(value));
-        let (name, _) = self.module.helper_name(Helper::Cell);
+        let (name, _) = self.module.name_helper(Helper::Cell);
         let f = Function {
             doc: vec![format!(
                 "A repeated shape ({}), evaluated in its own cell and the neighbouring ones.",
@@ -228,7 +228,7 @@ impl Distances<'_, '_> {
 
     /// A helper function computing the union of `children` at the caller's point `p`.
     fn part(&mut self, children: &[N], p: &Ex, own_def: Option<usize>) -> Ex {
-        let (name, index) = self.module.helper_name(Helper::Part);
+        let (name, index) = self.module.name_helper(Helper::Part);
         let mut b = Body::default();
         let q = Ex::var("p");
         let acc = b.chain(

@@ -39,6 +39,9 @@ pub struct Module {
     /// Helpers emitted before the next function [`Module::push`] adds, which calls them.
     pending: Vec<Function>,
     helpers: usize,
+    /// Parts named but not yet added: their children are still being generated, and a part
+    /// among them must not take the same number.
+    open_parts: usize,
     taken: BTreeSet<String>,
     memo: HashMap<Key, String>,
     counts: HashMap<Helper, usize>,
@@ -67,13 +70,18 @@ impl Module {
         self.functions
     }
 
-    /// The name the next helper of `kind` takes (its number, then a suffix where a
-    /// definition's name already has it), and the number.
-    pub fn helper_name(&self, kind: Helper) -> (String, usize) {
+    /// Names the next helper of `kind` (its number, then a suffix where a definition's name
+    /// already has it) and returns the name and the number. A part is named before its
+    /// children are generated, so it counts every helper added or named before it; the
+    /// others are named once their body is done.
+    pub fn name_helper(&mut self, kind: Helper) -> (String, usize) {
         let n = match kind {
-            Helper::Part => self.helpers,
+            Helper::Part => self.helpers + self.open_parts,
             _ => self.counts.get(&kind).copied().unwrap_or(0),
         };
+        if kind == Helper::Part {
+            self.open_parts += 1;
+        }
         let base = format!("{}{n}", kind.prefix());
         let mut name = base.clone();
         let mut k = 0;
@@ -81,12 +89,15 @@ impl Module {
             k += 1;
             name = format!("{base}_{k}");
         }
+        self.taken.insert(name.clone());
         (name, n)
     }
 
     /// Adds helper `f`, computed for `key`, to go before the next pushed function.
     pub fn add_helper(&mut self, kind: Helper, key: Option<(N, Option<usize>)>, f: Function) {
-        self.taken.insert(f.name.clone());
+        if kind == Helper::Part {
+            self.open_parts -= 1;
+        }
         if let Some((n, def)) = key {
             self.memo.insert((kind, n, def), f.name.clone());
         }
@@ -98,5 +109,63 @@ impl Module {
     /// The helper of `kind` already generated for node `n` inside definition `def`.
     pub fn helper_for(&self, kind: Helper, n: N, def: Option<usize>) -> Option<String> {
         self.memo.get(&(kind, n, def)).cloned()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ast::Ty;
+
+    fn helper(name: &str) -> Function {
+        Function {
+            doc: vec![],
+            name: name.into(),
+            params: vec![],
+            ret: Ty::F32,
+            body: vec![],
+        }
+    }
+
+    /// Names and adds a helper of `kind`, with `inside` generated between the two.
+    fn add(m: &mut Module, kind: Helper, inside: impl FnOnce(&mut Module)) -> String {
+        let (name, _) = m.name_helper(kind);
+        inside(m);
+        m.add_helper(kind, None, helper(&name));
+        name
+    }
+
+    #[test]
+    fn helpers_are_numbered_per_kind_and_never_share_a_name() {
+        let mut m = Module::new(&["sdf_part1".to_string()]);
+        let mut names = vec![add(&mut m, Helper::Cell, |_| {})];
+        names.push(add(&mut m, Helper::Part, |m| {
+            names_inside(m);
+        }));
+        names.push(add(&mut m, Helper::Bounds, |_| {}));
+        names.push(add(&mut m, Helper::Part, |_| {}));
+        let functions: Vec<String> = m.finish().into_iter().map(|f| f.name).collect();
+        assert_eq!(
+            functions,
+            [
+                "sdf_cell0",
+                "sdf_cell1",
+                "sdf_part2",
+                "sdf_part1_1",
+                "sdf_bounds0",
+                "sdf_part5"
+            ]
+        );
+        assert_eq!(
+            names,
+            ["sdf_cell0", "sdf_part1_1", "sdf_bounds0", "sdf_part5"]
+        );
+    }
+
+    /// A nested part (named while its enclosing part is open) and a cell inside it.
+    fn names_inside(m: &mut Module) {
+        add(m, Helper::Part, |m| {
+            add(m, Helper::Cell, |_| {});
+        });
     }
 }
