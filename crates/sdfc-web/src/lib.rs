@@ -84,7 +84,9 @@ impl Scene {
     }
 }
 
-/// JSON text of a value whose serialisation cannot fail (plain structs of numbers and text).
+/// JSON text of plain structs of numbers and text, whose serialisation cannot fail; were it
+/// to, the page gets `{"error": ...}` rather than a trap.
 fn to_json<T: serde::Serialize>(value: &T) -> String {
-    serde_json::to_string(value).unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))
+    serde_json::to_string(value)
+        .unwrap_or_else(|e| serde_json::json!({ "error": e.to_string() }).to_string())
 }
