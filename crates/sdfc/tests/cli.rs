@@ -27,6 +27,12 @@ fn sdfc(args: &[&str], stdin: Option<&str>) -> Output {
     child.wait_with_output().unwrap()
 }
 
+/// What `sdfc compile scenes/taskN.ron --target glsl330` prints: the file `sdfc tasks` writes.
+fn task_glsl(i: usize) -> Vec<u8> {
+    let scene = format!("scenes/task{i}.ron");
+    sdfc(&["compile", &scene, "--target", "glsl330"], None).stdout
+}
+
 fn scratch(name: &str, text: &[u8]) -> String {
     let dir = std::env::temp_dir().join(format!("sdfc-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -411,20 +417,10 @@ fn tasks_writes_six_pngs_six_glsl_files_and_the_zip() {
                 .unwrap()
                 .starts_with(b"\x89PNG")
         );
-        let glsl =
-            std::fs::read_to_string(format!("{dir}/fragment_shader - Task{i}.glsl")).unwrap();
-        let compiled = sdfc(
-            &[
-                "compile",
-                &format!("scenes/task{i}.ron"),
-                "--target",
-                "glsl330",
-            ],
-            None,
-        );
+        let glsl = std::fs::read(format!("{dir}/fragment_shader - Task{i}.glsl")).unwrap();
         assert_eq!(
-            glsl.as_bytes(),
-            compiled.stdout.as_slice(),
+            glsl,
+            task_glsl(i),
             "task {i}: the GLSL file is not `sdfc compile --target glsl330`"
         );
     }
@@ -634,17 +630,9 @@ fn tasks_run_from_any_folder_on_the_built_in_scenes() {
     for i in 1..=6 {
         assert!(std::path::Path::new(&format!("{dir}/out/Task{i}.png")).exists());
         let glsl = std::fs::read(format!("{dir}/out/fragment_shader - Task{i}.glsl")).unwrap();
-        let compiled = sdfc(
-            &[
-                "compile",
-                &format!("scenes/task{i}.ron"),
-                "--target",
-                "glsl330",
-            ],
-            None,
-        );
         assert_eq!(
-            glsl, compiled.stdout,
+            glsl,
+            task_glsl(i),
             "the built-in task {i} is scenes/task{i}.ron"
         );
     }
