@@ -1,6 +1,6 @@
 //! `shaders/prelude.glsl` derived from `shaders/prelude.wgsl`, the one prelude written by
 //! hand. naga parses and types the WGSL (with the scene code's side of the interface from
-//! `interface.wgsl`); [`super::glsl`] prints each item as the GLSL a person would write, one
+//! `interface.wgsl`); `glsl.rs` prints each item as the GLSL a person would write, one
 //! text for every GLSL dialect the targets emit.
 
 use std::collections::BTreeMap;
