@@ -11,6 +11,7 @@ mod cell;
 pub mod field;
 mod grid;
 mod hermite;
+mod intersect;
 mod mesh;
 mod octree;
 mod qef;
@@ -21,6 +22,7 @@ pub mod write;
 pub use bound::{bound, definition};
 pub use field::{Clipped, Field, SceneField};
 pub use grid::{Grid, GridError, Resolution};
+pub use intersect::self_intersections;
 pub use mesh::{Mesh, Stats};
 
 /// Side of a block, in cells: the octree's leaves, contoured densely.

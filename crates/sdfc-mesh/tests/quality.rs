@@ -26,6 +26,11 @@ fn check(name: &str, root: &str, cells: u32, want: Want) {
     assert!(t.is_manifold(), "{name}: {}: {t:?}", t.verdict());
     assert_eq!(mesh.stats.missing_quads, 0, "{name}");
     assert_eq!(
+        sdfc_mesh::self_intersections(&mesh),
+        0,
+        "{name}: crossing triangles"
+    );
+    assert_eq!(
         (t.euler, t.components),
         (want.euler, want.components),
         "{name}: {t:?}"

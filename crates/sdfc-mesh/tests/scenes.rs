@@ -32,6 +32,11 @@ fn check(
     let name = format!("{path} {def:?} at {time}");
     assert!(t.is_manifold(), "{name}: {}", t.verdict());
     assert_eq!(mesh.stats.missing_quads, 0, "{name}");
+    let crossing = sdfc_mesh::self_intersections(&mesh);
+    assert_eq!(
+        crossing, 0,
+        "{name}: {crossing} pairs of crossing triangles"
+    );
     if let Some(e) = euler {
         assert_eq!(t.euler, e, "{name}: {t:?}");
     }
