@@ -185,3 +185,22 @@ fn a_box_keeps_its_corners_and_edges_sharp() {
 fn sign(i: usize, axis: usize) -> f32 {
     if i >> axis & 1 == 1 { 1.0 } else { -1.0 }
 }
+
+#[test]
+fn a_wall_thinner_than_a_cell_is_reported_and_resolved_by_finer_cells() {
+    // A torus shell whose inner wall is 0.025 thick.
+    let program = common::program(
+        "Scene(root: Difference([Torus(major: 1.2, minor: 0.275), Torus(major: 1.1, minor: 0.15)]))",
+    );
+    let coarse = topology::check(&common::mesh(&program, 40, None));
+    assert!(coarse.is_closed() && !coarse.is_manifold(), "{coarse:?}");
+    assert!(
+        coarse.verdict().starts_with("closed but NOT manifold: "),
+        "{}",
+        coarse.verdict()
+    );
+    let fine = topology::check(&common::mesh(&program, 256, None));
+    assert!(fine.is_manifold(), "{}", fine.verdict());
+    // A hollow torus: the outer surface and the cavity's, each a torus (Euler characteristic 0).
+    assert_eq!((fine.euler, fine.components), (0, 2), "{fine:?}");
+}
