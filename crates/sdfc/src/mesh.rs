@@ -85,8 +85,8 @@ pub fn run(args: MeshArgs) -> Result<(), Failure> {
     .map_err(|e| plain(format!("{}", e)))?;
     if mesh.triangles.is_empty() {
         return Err(plain(format!(
-            "{}: {what} has no surface inside the region {:?} to {:?}; nothing written",
-            args.file, region.lo, region.hi
+            "{}: found no surface of {what} inside the region {:?} to {:?} with cells of {}: it is empty there, or thinner than a cell (try a finer --resolution or --cell); nothing written",
+            args.file, region.lo, region.hi, mesh.stats.cell_size
         )));
     }
     let topology = topology::check(&mesh);

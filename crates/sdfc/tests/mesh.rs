@@ -144,7 +144,7 @@ fn bad_flags_are_clear_errors() {
         ),
         (
             &["mesh", "scenes/task1.ron", "--bounds", "5,5,5,6,6,6"],
-            "no surface inside the region",
+            "found no surface of the scene inside the region",
         ),
         (
             &["mesh", "scenes/task3.ron", "--def", "object"],
@@ -153,6 +153,10 @@ fn bad_flags_are_clear_errors() {
         (
             &["mesh", "scenes/task1.ron", "--def", "cube"],
             "no definition `cube`: the scene has no definitions",
+        ),
+        (
+            &["mesh", "scenes/task1.ron", "--resolution", "1"],
+            "thinner than a cell (try a finer --resolution or --cell)",
         ),
         (
             &["mesh", "scenes/task1.ron", "--resolution", "0"],
