@@ -82,16 +82,18 @@ pub fn run(args: MeshArgs) -> Result<(), Failure> {
     let mesh = progress::stage("meshing", None, || {
         sdfc_mesh::mesh(&field, region, resolution, Strategy::Adaptive)
     })
-    .map_err(|e| plain(format!("{}", e)))?;
+    .map_err(|e| plain(e.to_string()))?;
     if mesh.triangles.is_empty() {
         return Err(plain(format!(
             "{}: found no surface of {what} inside the region {:?} to {:?} with cells of {}: it is empty there, or thinner than a cell (try a finer --resolution or --cell); nothing written",
             args.file, region.lo, region.hi, mesh.stats.cell_size
         )));
     }
-    let topology = topology::check(&mesh);
+    let topology = progress::stage("checking the topology", None, || topology::check(&mesh));
     let seconds = start.elapsed().as_secs_f64();
-    output::write_bytes(Some(&args.output), &format.bytes(&mesh))?;
+    progress::stage(&format!("writing {}", args.output), None, || {
+        output::write_bytes(Some(&args.output), &format.bytes(&mesh))
+    })?;
     eprintln!(
         "wrote {}: {} vertices, {} triangles ({} × {} × {} cells of {}) in {seconds:.2} s; {}",
         args.output,
