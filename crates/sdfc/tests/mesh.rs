@@ -33,10 +33,14 @@ fn check_ok(scene: &str, name: &str, extra: &[&str]) -> Vec<u8> {
     let err = String::from_utf8_lossy(&run.stderr);
     assert_eq!(run.status.code(), Some(0), "{args:?}: {err}");
     assert!(run.stdout.is_empty(), "{args:?} printed to stdout");
-    assert!(
-        err.contains("sdfc: meshing..."),
-        "{args:?}: no progress in {err}"
-    );
+    for stage in [
+        "meshing",
+        "checking the topology",
+        &format!("writing {out}"),
+    ] {
+        let line = format!("sdfc: {stage}...");
+        assert!(err.contains(&line), "{args:?}: no {line:?} in {err}");
+    }
     let summary = err.lines().last().unwrap_or_default();
     assert!(
         summary.starts_with(&format!("wrote {out}: ")),
