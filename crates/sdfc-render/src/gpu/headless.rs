@@ -8,6 +8,7 @@ use sdfc_codegen::{Stage, Target};
 use sdfc_ir::Program;
 
 use super::adapter::{self, Core};
+use super::compute::{self, Kernel, Pass};
 use super::pipeline::{Entry, Interface, UniformBlock};
 use super::readback::{self, Offscreen};
 use super::{pass, timer::Timer};
@@ -27,6 +28,8 @@ pub enum ShaderPath {
 pub struct Gpu {
     core: Core,
     interface: Interface,
+    /// Whether the device runs the colour image as a compute kernel.
+    compute: bool,
 }
 
 const COLOR: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
@@ -57,7 +60,12 @@ impl Gpu {
             Ok(core)
         })?;
         let interface = Interface::new(&core.device);
-        Ok(Gpu { core, interface })
+        let compute = compute::supported(&core.adapter);
+        Ok(Gpu {
+            core,
+            interface,
+            compute,
+        })
     }
 
     /// The adapter and backend, for the user ("Vulkan: llvmpipe (LLVM 15) \[software\]").
@@ -91,11 +99,14 @@ impl Gpu {
         program: &Program,
         path: ShaderPath,
     ) -> Result<Prepared<'_>, RenderError> {
-        let wgsl = sdfc_codegen::generate_with_steps(program)?;
+        let text = sdfc_codegen::generate_with_steps(program)?;
         let i = &self.interface;
-        let wgsl = i.module("sdfc wgsl", wgpu::ShaderSource::Wgsl(Cow::Owned(wgsl)))?;
+        let wgsl = i.module("sdfc wgsl", wgpu::ShaderSource::Wgsl(Cow::Borrowed(&text)))?;
         match path {
-            ShaderPath::Wgsl => self.pipelines((&wgsl, "vs_main"), (&wgsl, "fs_main"), Some(&wgsl)),
+            ShaderPath::Wgsl => {
+                let kernel = self.kernel(&text, "sdfc wgsl")?;
+                self.pipelines((&wgsl, "vs_main"), (&wgsl, "fs_main"), Some(&wgsl), kernel)
+            }
             ShaderPath::Glsl450 => {
                 let glsl = |stage: Stage, naga_stage, label| {
                     let text = sdfc_codegen::generate(program, Target::Glsl450, stage)?;
@@ -116,7 +127,7 @@ impl Gpu {
                     wgpu::naga::ShaderStage::Vertex,
                     "sdfc glsl450 vertex",
                 )?;
-                self.pipelines((&vs, "main"), (&fs, "main"), Some(&wgsl))
+                self.pipelines((&vs, "main"), (&fs, "main"), Some(&wgsl), None)
             }
         }
     }
@@ -146,7 +157,22 @@ impl Gpu {
         let m = self
             .interface
             .module(path, wgpu::ShaderSource::Wgsl(Cow::Borrowed(source)))?;
-        self.pipelines((&m, "vs_main"), (&m, "fs_main"), steps.then_some(&m))
+        let kernel = self.kernel(source, path)?;
+        self.pipelines(
+            (&m, "vs_main"),
+            (&m, "fs_main"),
+            steps.then_some(&m),
+            kernel,
+        )
+    }
+
+    /// The compute kernel of a host-interface WGSL module, where the device runs one.
+    fn kernel(&self, wgsl: &str, label: &str) -> Result<Option<Kernel>, RenderError> {
+        if self.compute {
+            Kernel::new(&self.interface, wgsl, label)
+        } else {
+            Ok(None)
+        }
     }
 
     /// The colour pipeline and, where `steps` has an `fs_steps` entry, the step pipeline.
@@ -155,6 +181,7 @@ impl Gpu {
         vertex: Entry<'_>,
         fragment: Entry<'_>,
         steps: Option<&wgpu::ShaderModule>,
+        kernel: Option<Kernel>,
     ) -> Result<Prepared<'_>, RenderError> {
         let color = self.interface.pipeline(vertex, fragment, COLOR)?;
         let steps = steps
@@ -166,6 +193,7 @@ impl Gpu {
         Ok(Prepared {
             gpu: self,
             color,
+            kernel,
             steps,
             shadows: false,
             uniforms: self.interface.uniforms(),
@@ -177,6 +205,8 @@ impl Gpu {
 pub struct Prepared<'g> {
     gpu: &'g Gpu,
     color: wgpu::RenderPipeline,
+    /// The colour image as a compute kernel; `None` draws it through the fragment stage.
+    kernel: Option<Kernel>,
     steps: Option<wgpu::RenderPipeline>,
     /// Whether the steps entry reports shadow-ray steps (generated shaders of scenes with
     /// shadows).
@@ -184,7 +214,58 @@ pub struct Prepared<'g> {
     uniforms: UniformBlock,
 }
 
-impl Prepared<'_> {
+/// What one frame records: a draw into a target, or the kernel through its bindings.
+enum Work<'a> {
+    Draw(&'a wgpu::RenderPipeline),
+    Kernel(&'a Kernel, wgpu::BindGroup),
+}
+
+impl<'g> Prepared<'g> {
+    /// The same pipelines with the colour image drawn by `pass`: [`Pass::Compute`] is an
+    /// error where the device has no compute shaders or the module's `fs_main` lacks the
+    /// host interface's form.
+    pub fn with_pass(mut self, pass: Pass) -> Result<Prepared<'g>, RenderError> {
+        match pass {
+            Pass::Auto => {}
+            Pass::Fragment => self.kernel = None,
+            Pass::Compute if self.kernel.is_none() => {
+                return Err(RenderError::Interface(format!(
+                    "{} cannot draw this shader as a compute kernel: it needs compute shaders \
+                     with Rgba8Unorm storage textures and an `fs_main(@builtin(position) …) -> \
+                     @location(0) vec4<f32>` written in WGSL (--pass fragment draws it)",
+                    self.gpu.describe()
+                )));
+            }
+            Pass::Compute => {}
+        }
+        Ok(self)
+    }
+
+    /// The pass that draws the colour image: `"compute"` or `"fragment"`.
+    pub fn pass_name(&self) -> &'static str {
+        if self.kernel.is_some() {
+            "compute"
+        } else {
+            "fragment"
+        }
+    }
+
+    /// The colour target for `req` and the work that fills it.
+    fn color_frame(&self, req: &Request) -> Result<(Offscreen, Work<'_>), RenderError> {
+        match &self.kernel {
+            None => Ok((self.start(req, COLOR)?, Work::Draw(&self.color))),
+            Some(k) => {
+                self.check_size(req.width, req.height)?;
+                self.uniforms
+                    .write(&self.gpu.core.queue, &Uniforms::new(req));
+                let device = &self.gpu.core.device;
+                let target = Offscreen::storage(device, req.width, req.height, COLOR);
+                let bind = k.bind(device, &self.uniforms, &target);
+                Ok((target, Work::Kernel(k, bind)))
+            }
+        }
+    }
+
     fn check_size(&self, w: u32, h: u32) -> Result<(), RenderError> {
         let max = self.gpu.core.max_side();
         if w == 0 || h == 0 || w > max || h > max {
@@ -210,11 +291,11 @@ impl Prepared<'_> {
         ))
     }
 
-    /// Draws `pipeline` into `target` (then copies it to its readback buffer when `copy`) and
+    /// Runs `work` into `target` (then copies it to its readback buffer when `copy`) and
     /// waits for the GPU; `timer` stamps the pass.
     fn draw(
         &self,
-        pipeline: &wgpu::RenderPipeline,
+        work: &Work<'_>,
         target: &Offscreen,
         copy: bool,
         timer: Option<&Timer>,
@@ -224,14 +305,21 @@ impl Prepared<'_> {
         let mut enc = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("sdfc"),
         });
-        let view = target.view();
-        pass::draw(
-            &mut enc,
-            &view,
-            pipeline,
-            &self.uniforms,
-            timer.map(Timer::writes),
-        );
+        match work {
+            Work::Draw(pipeline) => pass::draw(
+                &mut enc,
+                &target.view(),
+                pipeline,
+                &self.uniforms,
+                timer.map(Timer::writes),
+            ),
+            Work::Kernel(kernel, bind) => kernel.dispatch(
+                &mut enc,
+                bind,
+                target.size(),
+                timer.map(Timer::compute_writes),
+            ),
+        }
         if let Some(t) = timer {
             t.resolve(&mut enc);
         }
@@ -248,11 +336,11 @@ impl Prepared<'_> {
 
     /// Renders `req` (after one untimed warm-up draw) with its step statistics.
     pub fn render(&self, req: &Request) -> Result<Image, RenderError> {
-        let color = self.start(req, COLOR)?;
+        let (color, work) = self.color_frame(req)?;
         // Software drivers compile shaders on first use: keep that out of the timing.
-        self.draw(&self.color, &color, false, None)?;
+        self.draw(&work, &color, false, None)?;
         let start = std::time::Instant::now();
-        self.draw(&self.color, &color, true, None)?;
+        self.draw(&work, &color, true, None)?;
         let seconds = start.elapsed().as_secs_f64();
         let rgba = color.read(&self.gpu.core.device, WAIT)?;
         let stats = match self.steps {
@@ -285,7 +373,7 @@ impl Prepared<'_> {
             RenderError::Interface("the shader has no `fs_steps` entry point".into())
         })?;
         let t = self.start(req, STEPS)?;
-        self.draw(pipeline, &t, true, None)?;
+        self.draw(&Work::Draw(pipeline), &t, true, None)?;
         let bytes = t.read(&self.gpu.core.device, WAIT)?;
         let f = |b: &[u8]| f32::from_le_bytes([b[0], b[1], b[2], b[3]]);
         Ok(bytes
@@ -304,15 +392,15 @@ impl Prepared<'_> {
     }
 
     /// Seconds of each of `frames` timed draws of `req` (after a warm-up), for benchmarks:
-    /// GPU timestamps around the render pass where the adapter has them, else the wall
+    /// GPU timestamps around the pass where the adapter has them, else the wall
     /// clock from submission to completion. The flag says which.
     pub fn time_frames(
         &self,
         req: &Request,
         frames: usize,
     ) -> Result<(Vec<f64>, bool), RenderError> {
-        let color = self.start(req, COLOR)?;
-        self.draw(&self.color, &color, false, None)?;
+        let (color, work) = self.color_frame(req)?;
+        self.draw(&work, &color, false, None)?;
         let core = &self.gpu.core;
         let timer = core
             .has_timestamps()
@@ -320,7 +408,7 @@ impl Prepared<'_> {
         let times = (0..frames)
             .map(|_| {
                 let start = std::time::Instant::now();
-                self.draw(&self.color, &color, false, timer.as_ref())?;
+                self.draw(&work, &color, false, timer.as_ref())?;
                 let wall = start.elapsed().as_secs_f64();
                 match &timer {
                     Some(t) => t.seconds(&core.device, WAIT),

@@ -1,9 +1,11 @@
 //! sdfc on wgpu. One core serves the headless renderer ([`Gpu`]) and the preview window
 //! (which adds only its surface): [`adapter`] opens the device, [`pipeline`] holds the host
-//! interface's layout and builds pipelines, [`pass`] records a frame, [`readback`] brings
+//! interface's layout and builds pipelines, [`pass`] records a frame (or
+//! [`compute`] runs it as a kernel), [`readback`] brings
 //! pixels back and [`timer`] times passes.
 
 pub mod adapter;
+pub mod compute;
 mod headless;
 pub mod pass;
 pub mod pipeline;
@@ -11,6 +13,7 @@ pub mod readback;
 pub mod timer;
 
 pub use adapter::Core;
+pub use compute::Pass;
 pub use headless::{Gpu, Prepared, ShaderPath};
 pub use pipeline::{Interface, UniformBlock};
 pub use readback::Offscreen;

@@ -53,6 +53,11 @@ impl Interface {
         }
     }
 
+    /// The device the layout belongs to.
+    pub fn device(&self) -> &wgpu::Device {
+        &self.device
+    }
+
     /// A fresh uniform buffer, bound for this layout.
     pub fn uniforms(&self) -> UniformBlock {
         let buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
@@ -160,6 +165,11 @@ impl UniformBlock {
     /// Uploads `u`; draws submitted after this see it.
     pub fn write(&self, queue: &wgpu::Queue, u: &Uniforms) {
         queue.write_buffer(&self.buffer, 0, bytemuck::bytes_of(u));
+    }
+
+    /// The buffer itself, for other layouts that bind it (the compute kernel's).
+    pub fn buffer(&self) -> &wgpu::Buffer {
+        &self.buffer
     }
 
     /// The bind group for group 0.

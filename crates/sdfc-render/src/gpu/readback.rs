@@ -24,6 +24,38 @@ impl Offscreen {
         height: u32,
         format: wgpu::TextureFormat,
     ) -> Self {
+        Self::with_usage(
+            device,
+            width,
+            height,
+            format,
+            wgpu::TextureUsages::RENDER_ATTACHMENT,
+        )
+    }
+
+    /// A `width` by `height` target of `format` that a compute kernel writes as storage.
+    pub fn storage(
+        device: &wgpu::Device,
+        width: u32,
+        height: u32,
+        format: wgpu::TextureFormat,
+    ) -> Self {
+        Self::with_usage(
+            device,
+            width,
+            height,
+            format,
+            wgpu::TextureUsages::STORAGE_BINDING,
+        )
+    }
+
+    fn with_usage(
+        device: &wgpu::Device,
+        width: u32,
+        height: u32,
+        format: wgpu::TextureFormat,
+        usage: wgpu::TextureUsages,
+    ) -> Self {
         let texture = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("sdfc target"),
             size: wgpu::Extent3d {
@@ -35,7 +67,7 @@ impl Offscreen {
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
             format,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            usage: usage | wgpu::TextureUsages::COPY_SRC,
             view_formats: &[],
         });
         let texel = format.block_copy_size(None).unwrap_or(4);
@@ -54,6 +86,11 @@ impl Offscreen {
             padded_row,
             row,
         }
+    }
+
+    /// Width and height in pixels.
+    pub fn size(&self) -> (u32, u32) {
+        (self.texture.width(), self.texture.height())
     }
 
     /// A view to render into.

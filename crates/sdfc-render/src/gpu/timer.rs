@@ -1,4 +1,4 @@
-//! GPU timestamps around a render pass, resolved and read back, for benchmarks.
+//! GPU timestamps around a render or compute pass, resolved and read back, for benchmarks.
 
 use std::time::Duration;
 
@@ -40,6 +40,15 @@ impl Timer {
     /// The writes that stamp the beginning and the end of a pass.
     pub fn writes(&self) -> wgpu::RenderPassTimestampWrites<'_> {
         wgpu::RenderPassTimestampWrites {
+            query_set: &self.queries,
+            beginning_of_pass_write_index: Some(0),
+            end_of_pass_write_index: Some(1),
+        }
+    }
+
+    /// The writes that stamp the beginning and the end of a compute pass.
+    pub fn compute_writes(&self) -> wgpu::ComputePassTimestampWrites<'_> {
+        wgpu::ComputePassTimestampWrites {
             query_set: &self.queries,
             beginning_of_pass_write_index: Some(0),
             end_of_pass_write_index: Some(1),
