@@ -3,11 +3,12 @@
 # machine's GPU adapter: generated (default accelerations) vs --naive vs the hand-written
 # reference of benches/reference/, per task, at the size given (default 1920x1080).
 # Usage: sh docs/performance.sh [W H [FRAMES]]   (needs a release build: cargo build --release)
+# PASS=fragment (or compute) picks the GPU pass that draws the image; the default is auto.
 set -e
 W=${1:-1920}; H=${2:-1080}; F=${3:-30}
 B=${SDFC:-./target/release/sdfc}
 row() { # scene shader-args...
-    "$B" bench "$@" --width "$W" --height "$H" --frames "$F" 2>/dev/null
+    "$B" bench "$@" --width "$W" --height "$H" --frames "$F" ${PASS:+--pass "$PASS"} 2>/dev/null
 }
 field() { sed -n "s/.*\"$1\":\([^,}]*\).*/\1/p"; }
 echo "| task | generated ms | naive ms | hand-written ms | generated / naive | generated / hand-written | steps generated / naive / hand-written | shadow steps generated / naive |"

@@ -35,6 +35,8 @@ pub struct Measurement {
     pub shader: String,
     /// The adapter (or CPU renderer) and backend.
     pub device: String,
+    /// What drew the image: `compute` or `fragment` on a GPU, `cpu` on the CPU renderer.
+    pub pass: &'static str,
     /// Image size.
     pub width: u32,
     /// Image size.
@@ -71,10 +73,11 @@ impl Measurement {
             None => "\"mean_steps\":null,\"max_steps\":null".into(),
         };
         format!(
-            "{{\"scene\":\"{}\",\"shader\":\"{}\",\"device\":\"{}\",\"resolution\":[{},{}],\"frames\":{},\"ms_per_frame\":{:.4},\"ms_min\":{:.4},\"ms_max\":{:.4},{steps},\"timing\":\"{}\"}}",
+            "{{\"scene\":\"{}\",\"shader\":\"{}\",\"device\":\"{}\",\"pass\":\"{}\",\"resolution\":[{},{}],\"frames\":{},\"ms_per_frame\":{:.4},\"ms_min\":{:.4},\"ms_max\":{:.4},{steps},\"timing\":\"{}\"}}",
             esc(&self.scene),
             esc(&self.shader),
             esc(&self.device),
+            self.pass,
             self.width,
             self.height,
             sorted.len(),
@@ -98,14 +101,14 @@ pub fn label(accel: &sdfc_ir::Accel) -> String {
 }
 
 /// Measures `frames` frames of `program` (or of `shader`, with the program's camera) at
-/// `req` on `device`.
+/// `req` on `device`, drawn by `pass` on a GPU.
 pub fn measure(
     scene: &str,
     program: &sdfc_ir::Program,
     shader: Option<&HandWritten>,
     req: &Request,
     frames: usize,
-    device: DeviceArg,
+    (device, pass): (DeviceArg, sdfc_render::gpu::Pass),
 ) -> Result<Measurement, Failure> {
     if frames == 0 {
         return Err(Failure::Plain("--frames must be at least 1".into()));
@@ -123,6 +126,7 @@ pub fn measure(
                 Some(s) => gpu.prepare_wgsl(&s.source, &s.path),
                 None => gpu.prepare(program, sdfc_render::gpu::ShaderPath::Wgsl),
             }
+            .and_then(|p| p.with_pass(pass))
             .map_err(fail)?;
             let (times, gpu_timed) = prepared.time_frames(req, frames).map_err(fail)?;
             let steps_req = Request {
@@ -138,11 +142,12 @@ pub fn measure(
                 scene: scene.into(),
                 shader: name,
                 device: gpu.describe(),
+                pass: prepared.pass_name(),
                 width: req.width,
                 height: req.height,
                 frames_ms: times.iter().map(|s| s * 1e3).collect(),
                 timing: if gpu_timed {
-                    "GPU timestamps around the render pass, after one warm-up frame"
+                    "GPU timestamps around the pass, after one warm-up frame"
                 } else {
                     "wall clock per submitted frame, after one warm-up frame"
                 },
@@ -168,6 +173,7 @@ pub fn measure(
                 scene: scene.into(),
                 shader: name,
                 device,
+                pass: "cpu",
                 width: req.width,
                 height: req.height,
                 frames_ms: times,

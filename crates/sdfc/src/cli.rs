@@ -183,6 +183,11 @@ pub enum Command {
         /// The scene time in seconds (animated scenes' bounds and warps depend on it).
         #[arg(long, default_value_t = 0.0)]
         time: f32,
+        /// Which GPU pass draws the image: `auto` (a compute kernel where the device runs one,
+        /// else the fragment stage), `fragment` (the full-screen triangle, as a window draws
+        /// it) or `compute`.
+        #[arg(long, value_name = "PASS", default_value = "auto")]
+        pass: sdfc_render::gpu::Pass,
     },
     /// Write a watertight triangle mesh of the scene: .stl, .obj, .ply or .glb.
     Mesh(crate::mesh::MeshArgs),

@@ -264,7 +264,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             eprintln!("{}", summary.line(&what, fps));
             Ok(())
         }
-        Command::Bench { files, width, height, frames, device, accel, shader, time } => {
+        Command::Bench { files, width, height, frames, device, accel, shader, time, pass } => {
             let time = finite_time(time)?;
             let accel = accel.get();
             let shader = match &shader {
@@ -274,7 +274,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             for file in &files {
                 let program = compile_with(file, accel)?;
                 let req = Request { width, height, camera: program.cameras[program.screenshot_camera].1, time, view: View::Shaded };
-                let m = crate::bench::measure(file, &program, shader.as_ref(), &req, frames, device)?;
+                let m = crate::bench::measure(file, &program, shader.as_ref(), &req, frames, (device, pass))?;
                 output::write(None, &format!("{}\n", m.json()))?;
             }
             Ok(())

@@ -549,6 +549,52 @@ fn acceleration_flags_change_the_shader_and_bad_ones_are_clear_errors() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("cannot read `/nonexistent.wgsl`"));
 }
 
+#[test]
+fn bench_draws_through_the_pass_asked_for_and_says_which() {
+    let bench = |pass: &str| {
+        sdfc(
+            &[
+                "bench",
+                "scenes/task2.ron",
+                "--width",
+                "16",
+                "--height",
+                "12",
+                "--frames",
+                "1",
+                "--pass",
+                pass,
+            ],
+            None,
+        )
+    };
+    // lavapipe (in CI) runs compute shaders, so `auto` takes the kernel.
+    for (pass, drawn) in [
+        ("auto", "compute"),
+        ("compute", "compute"),
+        ("fragment", "fragment"),
+    ] {
+        let out = bench(pass);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{pass}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let json = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            json.contains(&format!("\"pass\":\"{drawn}\"")),
+            "{pass}: {json}"
+        );
+    }
+    let out = bench("vertex");
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        String::from_utf8_lossy(&out.stderr)
+            .contains("unknown pass `vertex`: expected `auto`, `fragment` or `compute`")
+    );
+}
+
 // ---- Conveniences (issue 11): built-in tasks, -o -, formats, eval, progress, animation,
 // ---- the step view's scale.
 
