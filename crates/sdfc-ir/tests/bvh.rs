@@ -4,28 +4,23 @@
 
 use glam::Vec3;
 use sdfc_ir::eval::Frame;
-use sdfc_ir::{Accel, Options, Program, lower};
+use sdfc_ir::{Accel, Options, Program};
+
+mod support;
 
 fn program(root: &str, bounds: bool) -> Program {
     let src = format!(
         "Scene(root: Union([{root}, Material(name: \"floor\", child: Plane(offset: -6))]), materials: {{\"red\": (color: (1, 0.2, 0.2)), \"floor\": (color: (0.5, 0.5, 0.5))}})"
     );
-    let scene = sdfc_scene::parse_str(&src).unwrap_or_else(|e| panic!("{root}: {e:?}"));
     let accel = Accel {
         bounds,
         ..Accel::default()
     };
-    lower(
-        &scene,
-        "t.ron",
-        &src,
-        "t",
-        Options {
-            optimize: true,
-            accel,
-        },
-    )
-    .unwrap_or_else(|e| panic!("{root}: {e:?}"))
+    let options = Options {
+        optimize: true,
+        accel,
+    };
+    support::lowered(&src, options).unwrap_or_else(|e| panic!("{root}: {e}"))
 }
 
 /// Compares the hierarchy's field with the flat one on a grid over -6..6.

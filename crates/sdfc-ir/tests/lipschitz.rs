@@ -4,22 +4,18 @@
 use glam::Vec3;
 use proptest::prelude::*;
 use sdfc_ir::eval::Frame;
-use sdfc_ir::{Options, Program, lower};
+use sdfc_ir::{Options, Program};
+
+mod support;
+use support::cases;
 
 fn program(root: &str, optimize: bool) -> Program {
-    let src = format!("Scene(root: {root})");
-    let scene = sdfc_scene::parse_str(&src).unwrap_or_else(|e| panic!("{root}: {e:?}"));
-    lower(
-        &scene,
-        "t.ron",
-        &src,
-        "t",
-        Options {
-            optimize,
-            ..Default::default()
-        },
-    )
-    .unwrap_or_else(|e| panic!("{root}: {e:?}"))
+    let options = Options {
+        optimize,
+        ..Default::default()
+    };
+    support::lowered(&format!("Scene(root: {root})"), options)
+        .unwrap_or_else(|e| panic!("{root}: {e}"))
 }
 
 /// One example of every primitive and operator, including the warps the compiler corrects.
@@ -53,15 +49,7 @@ const SHAPES: &[&str] = &[
 ];
 
 fn point() -> impl Strategy<Value = Vec3> {
-    (-8.0f32..8.0, -8.0f32..8.0, -8.0f32..8.0).prop_map(|(x, y, z)| Vec3::new(x, y, z))
-}
-
-/// The number of cases: `default`, or `PROPTEST_CASES` for the long exploration run.
-fn cases(default: u32) -> u32 {
-    std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default)
+    support::point(Vec3::splat(8.0))
 }
 
 proptest! {

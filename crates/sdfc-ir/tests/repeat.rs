@@ -5,12 +5,13 @@
 use glam::Vec3;
 use proptest::prelude::*;
 use sdfc_ir::eval::Frame;
-use sdfc_ir::{Options, Program, lower};
+use sdfc_ir::{Options, Program};
+
+mod support;
+use support::cases;
 
 fn program(root: &str) -> Option<Program> {
-    let src = format!("Scene(root: {root})");
-    let scene = sdfc_scene::parse_str(&src).unwrap_or_else(|e| panic!("{root}: {e:?}"));
-    lower(&scene, "t.ron", &src, "t", Options::default()).ok()
+    support::lowered(&format!("Scene(root: {root})"), Options::default()).ok()
 }
 
 /// `Repeat`/`RepeatLimited` of `child` against the union of its copies at `offsets`.
@@ -53,15 +54,7 @@ fn child() -> impl Strategy<Value = String> {
 }
 
 fn point() -> impl Strategy<Value = Vec3> {
-    (-6.0f32..6.0, -6.0f32..6.0, -2.0f32..2.0).prop_map(|(x, y, z)| Vec3::new(x, y, z))
-}
-
-/// The number of cases: `default`, or `PROPTEST_CASES` for the long exploration run.
-fn cases(default: u32) -> u32 {
-    std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default)
+    support::point(Vec3::new(6.0, 6.0, 2.0))
 }
 
 proptest! {

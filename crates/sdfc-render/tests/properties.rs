@@ -3,6 +3,9 @@
 //! (lavapipe in CI) renders them like the CPU renderer.
 
 mod common;
+#[path = "../../sdfc-ir/tests/support/mod.rs"]
+mod support;
+use support::cases;
 
 use glam::Vec3;
 use proptest::prelude::*;
@@ -103,28 +106,11 @@ fn compile(src: &str, optimize: bool) -> Option<Program> {
 
 /// The scene compiled with `accel`.
 fn compile_with(src: &str, optimize: bool, accel: sdfc_ir::Accel) -> Option<Program> {
-    let scene = sdfc_scene::parse_str(src)
-        .unwrap_or_else(|e| panic!("generated scene does not parse: {e:?}\n{src}"));
-    sdfc_ir::lower(
-        &scene,
-        "random.ron",
-        src,
-        "random",
-        Options { optimize, accel },
-    )
-    .ok()
+    support::lowered(src, Options { optimize, accel }).ok()
 }
 
 fn point() -> impl Strategy<Value = Vec3> {
-    (-6.0f32..6.0, -6.0f32..6.0, -6.0f32..6.0).prop_map(|(x, y, z)| Vec3::new(x, y, z))
-}
-
-/// The number of cases: `default`, or `PROPTEST_CASES` for the long exploration run.
-fn cases(default: u32) -> u32 {
-    std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default)
+    support::point(Vec3::splat(6.0))
 }
 
 proptest! {

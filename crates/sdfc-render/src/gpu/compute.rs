@@ -181,7 +181,7 @@ impl Kernel {
     }
 
     /// The bindings of one frame: `uniforms` and `target` (made with
-    /// [`Offscreen::storage`]).
+    /// [`Offscreen::with_usage`]).
     pub fn bind(
         &self,
         device: &wgpu::Device,

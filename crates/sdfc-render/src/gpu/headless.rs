@@ -259,7 +259,8 @@ impl<'g> Prepared<'g> {
                 self.uniforms
                     .write(&self.gpu.core.queue, &Uniforms::new(req));
                 let device = &self.gpu.core.device;
-                let target = Offscreen::storage(device, req.width, req.height, COLOR);
+                let storage = wgpu::TextureUsages::STORAGE_BINDING;
+                let target = Offscreen::with_usage(device, req.width, req.height, COLOR, storage);
                 let bind = k.bind(device, &self.uniforms, &target);
                 Ok((target, Work::Kernel(k, bind)))
             }

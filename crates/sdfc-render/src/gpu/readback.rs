@@ -33,23 +33,8 @@ impl Offscreen {
         )
     }
 
-    /// A `width` by `height` target of `format` that a compute kernel writes as storage.
-    pub fn storage(
-        device: &wgpu::Device,
-        width: u32,
-        height: u32,
-        format: wgpu::TextureFormat,
-    ) -> Self {
-        Self::with_usage(
-            device,
-            width,
-            height,
-            format,
-            wgpu::TextureUsages::STORAGE_BINDING,
-        )
-    }
-
-    fn with_usage(
+    /// A target written as `usage` says (`STORAGE_BINDING` for a compute kernel).
+    pub fn with_usage(
         device: &wgpu::Device,
         width: u32,
         height: u32,
