@@ -67,6 +67,40 @@ float sd_ellipsoid(vec3 p, vec3 r) {
     return (length(p / r) - 1.0) * min(r.x, min(r.y, r.z));
 }
 
+// @item sd_octahedron
+/// The exact regular octahedron with vertices s from the centre on the axes (iq's exact
+/// sdOctahedron): the face plane's distance where the nearest point is on a face, else the
+/// nearest edge's.
+float sd_octahedron(vec3 p_in, float s) {
+    vec3 p = abs(p_in);
+    float m = p.x + p.y + p.z - s;
+    vec3 q = p;
+    if (3.0 * p.x < m) {
+        q = p;
+    } else if (3.0 * p.y < m) {
+        q = p.yzx;
+    } else if (3.0 * p.z < m) {
+        q = p.zxy;
+    } else {
+        return m * 0.57735027;
+    }
+    float k = clamp(0.5 * (q.z - q.y + s), 0.0, s);
+    return length(vec3(q.x, q.y - s + k, q.z - k));
+}
+
+// @item sd_hex_prism
+/// The exact hexagonal prism along y, inradius r, half-length h, corners along x (iq's
+/// sdHexPrism with its z axis as y); other axes swizzle p first.
+float sd_hex_prism(vec3 p, float r, float h) {
+    vec3 k = vec3(-0.8660254, 0.5, 0.57735027);
+    vec3 a = abs(p);
+    vec2 c = a.xz;
+    c = c - 2.0 * min(dot(k.xy, c), 0.0) * k.xy;
+    vec2 side = c - vec2(clamp(c.x, -k.z * r, k.z * r), r);
+    vec2 d = vec2(length(side) * sign(c.y - r), a.y - h);
+    return min(max(d.x, d.y), 0.0) + length(max(d, vec2(0.0)));
+}
+
 // @item smooth_min
 /// Polynomial smooth minimum: x = distance, y = blend factor (1 = all a).
 vec2 smooth_min(float a, float b, float k) {

@@ -65,6 +65,40 @@ fn sd_ellipsoid(p: vec3<f32>, r: vec3<f32>) -> f32 {
     return (length(p / r) - 1.0) * min(r.x, min(r.y, r.z));
 }
 
+// @item sd_octahedron
+/// The exact regular octahedron with vertices s from the centre on the axes (iq's exact
+/// sdOctahedron): the face plane's distance where the nearest point is on a face, else the
+/// nearest edge's.
+fn sd_octahedron(p_in: vec3<f32>, s: f32) -> f32 {
+    let p = abs(p_in);
+    let m = p.x + p.y + p.z - s;
+    var q = p;
+    if (3.0 * p.x < m) {
+        q = p;
+    } else if (3.0 * p.y < m) {
+        q = p.yzx;
+    } else if (3.0 * p.z < m) {
+        q = p.zxy;
+    } else {
+        return m * 0.57735027;
+    }
+    let k = clamp(0.5 * (q.z - q.y + s), 0.0, s);
+    return length(vec3<f32>(q.x, q.y - s + k, q.z - k));
+}
+
+// @item sd_hex_prism
+/// The exact hexagonal prism along y, inradius r, half-length h, corners along x (iq's
+/// sdHexPrism with its z axis as y); other axes swizzle p first.
+fn sd_hex_prism(p: vec3<f32>, r: f32, h: f32) -> f32 {
+    let k = vec3<f32>(-0.8660254, 0.5, 0.57735027);
+    let a = abs(p);
+    var c = a.xz;
+    c = c - 2.0 * min(dot(k.xy, c), 0.0) * k.xy;
+    let side = c - vec2<f32>(clamp(c.x, -k.z * r, k.z * r), r);
+    let d = vec2<f32>(length(side) * sign(c.y - r), a.y - h);
+    return min(max(d.x, d.y), 0.0) + length(max(d, vec2<f32>(0.0)));
+}
+
 // @item smooth_min
 /// Polynomial smooth minimum: x = distance, y = blend factor (1 = all a).
 fn smooth_min(a: f32, b: f32, k: f32) -> vec2<f32> {

@@ -51,6 +51,12 @@ fn distances() {
              Capsule(radius: 0.5, half_height: 1, axis: Y), Ellipsoid(radii: (1, 2, 3))])",
         ),
         (
+            // Issue 17's catalogue, each axis-taking one on every axis.
+            "distance_catalogue_primitives",
+            "Union([Octahedron(size: 1.5), HexPrism(radius: 1, half_height: 0.5), \
+             HexPrism(radius: 1, half_height: 0.5, axis: X), HexPrism(radius: \"1 + 0.5 * sin(time)\", half_height: 2, axis: Z)])",
+        ),
+        (
             "distance_transforms",
             "Union([Translate(by: (1, 2, 3), child: Sphere(radius: 1)), \
              Rotate(axis: (0, 1, 0), degrees: 30, child: Box(half_size: 1)), \
@@ -197,4 +203,23 @@ fn the_statistics_build_counts_shadow_steps_through_the_prelude_hook() {
         sdfc_scene::from_bytes("u.ron", b"Scene(root: Sphere(radius: 1), lights: [])").unwrap();
     let unlit = sdfc_codegen::generate_with_steps(&sdfc_ir::compile(&unlit).unwrap()).unwrap();
     assert!(unlit.contains("var<private> SHADOW_STEPS_TAKEN"));
+}
+
+/// The catalogue's primitives pass naga (and, for the GLSL targets, naga's GLSL front end)
+/// on every target: `generate` validates what it returns.
+#[test]
+fn catalogue_primitives_compile_for_every_target() {
+    let ron = scene(
+        "Union([Octahedron(size: 1.5), HexPrism(radius: 1, half_height: 0.5, axis: X)])",
+        "",
+    );
+    let loaded = sdfc_scene::from_bytes("test.ron", ron.as_bytes()).expect("the scene loads");
+    let program = sdfc_ir::compile(&loaded).expect("the scene lowers");
+    for target in Target::ALL {
+        let text = sdfc_codegen::generate(&program, target, Stage::Fragment)
+            .unwrap_or_else(|e| panic!("{target:?}: {e}"));
+        for item in ["sd_octahedron", "sd_hex_prism"] {
+            assert!(text.contains(item), "{target:?} lacks {item}");
+        }
+    }
 }

@@ -167,6 +167,16 @@ impl<'a> Bounds<'a> {
                 let grow = 1.0 + r / lo.max(1e-30);
                 Aabb::centred(self.hi3(radii).map(|v| v * grow))
             }
+            Node::Octahedron { s } => Aabb::centred([self.hi(s); 3]).expand(r),
+            Node::HexPrism { r: radius, h, axis } => {
+                // Corners reach 2 / sqrt(3) (a hair under 1.1548) of the inradius along x (y for
+                // an x prism); the flat sides face the third axis.
+                let (inner, corner) = (self.hi(radius), self.hi(radius) * 1.1548);
+                let mut e = [inner; 3];
+                e[axis as usize] = self.hi(h);
+                e[if axis == 0 { 1 } else { 0 }] = corner;
+                Aabb::centred(e).expand(r)
+            }
             Node::Plane { n, d } => {
                 // An axis-aligned plane bounds a half-space; any other, everything.
                 let mut b = Aabb::infinite();

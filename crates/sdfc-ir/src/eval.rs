@@ -219,6 +219,10 @@ impl<'a> Frame<'a> {
             }
             Node::Cylinder { r, h, axis } => sd_cylinder(axis_frame(p, axis), self.e(r), self.e(h)),
             Node::Capsule { r, h, axis } => sd_capsule(axis_frame(p, axis), self.e(r), self.e(h)),
+            Node::Octahedron { s } => sd_octahedron(p, self.e(s)),
+            Node::HexPrism { r, h, axis } => {
+                sd_hex_prism(axis_frame(p, axis), self.e(r), self.e(h))
+            }
             Node::Ellipsoid { radii } => sd_ellipsoid(p, self.v(radii)),
             _ => return None,
         })
@@ -647,6 +651,42 @@ pub fn sd_capsule(p: Vec3, r: f32, h: f32) -> f32 {
     let mut q = p;
     q.y -= q.y.clamp(-h, h);
     q.length() - r
+}
+
+/// The exact distance to the regular octahedron with vertices `s` from the centre on the axes
+/// (iq's exact sdOctahedron): inside, and where the nearest point lies on a face, it is the
+/// distance to the face plane; elsewhere the distance to the nearest edge of the face the
+/// point is over.
+pub fn sd_octahedron(p: Vec3, s: f32) -> f32 {
+    let p = p.abs();
+    let m = p.x + p.y + p.z - s;
+    // Rotate the coordinates so that the edge nearest the point is the one from (0, s, 0) to
+    // (0, 0, s) in q's frame.
+    let q = if 3.0 * p.x < m {
+        p
+    } else if 3.0 * p.y < m {
+        p.yzx()
+    } else if 3.0 * p.z < m {
+        p.zxy()
+    } else {
+        return m * 0.577_350_27;
+    };
+    let k = (0.5 * (q.z - q.y + s)).clamp(0.0, s);
+    Vec3::new(q.x, q.y - s + k, q.z - k).length()
+}
+
+/// The exact distance to the hexagonal prism along y of inradius `r` (axis to flat side) and
+/// half-length `h`, corners along x (iq's sdHexPrism with its z axis as y).
+pub fn sd_hex_prism(q: Vec3, r: f32, h: f32) -> f32 {
+    // (-cos 30°, sin 30°, tan 30°): the mirror line folding the hexagon's sixth onto the flat
+    // side facing +z, and the half-width of that side per unit of inradius.
+    const K: Vec3 = Vec3::new(-0.866_025_4, 0.5, 0.577_350_27);
+    let a = q.abs();
+    let mut c = Vec2::new(a.x, a.z);
+    c -= 2.0 * K.xy().dot(c).min(0.0) * K.xy();
+    let side = c - Vec2::new(c.x.clamp(-K.z * r, K.z * r), r);
+    let d = Vec2::new(side.length() * sign(c.y - r), a.y - h);
+    d.x.max(d.y).min(0.0) + d.max(Vec2::ZERO).length()
 }
 
 /// A bound (exact only for spheres): `|p / r| - 1` scaled by the smallest radius.

@@ -28,6 +28,10 @@ pub enum Node {
     Cylinder { r: E, h: E, axis: u8 },
     /// Capsule along `axis`.
     Capsule { r: E, h: E, axis: u8 },
+    /// Regular octahedron with its vertices `s` from the centre on the axes (exact).
+    Octahedron { s: E },
+    /// Hexagonal prism along `axis`: inradius `r`, half-length `h` (exact).
+    HexPrism { r: E, h: E, axis: u8 },
     /// Ellipsoid bound `(|p / radii| - 1) * min(radii)`.
     Ellipsoid { radii: V3 },
     /// Rigid motion: the child sees `m * p + t` (`m` row-major and orthonormal).

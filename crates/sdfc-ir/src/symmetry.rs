@@ -50,6 +50,8 @@ impl<'a> Symmetry<'a> {
             | Node::Torus { .. }
             | Node::Cylinder { .. }
             | Node::Capsule { .. }
+            | Node::Octahedron { .. }
+            | Node::HexPrism { .. }
             | Node::Ellipsoid { .. } => true,
             Node::Plane { n, .. } => self.zero(n[i]),
             // f(p) = c(m p + t): reflecting p in plane i reflects the child's point in the

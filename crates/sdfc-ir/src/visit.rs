@@ -18,6 +18,8 @@ pub fn exprs_of(node: &Node, out: &mut Vec<E>) {
         }
         Node::Torus { major, minor, .. } => out.extend([*major, *minor]),
         Node::Cylinder { r, h, .. } | Node::Capsule { r, h, .. } => out.extend([*r, *h]),
+        Node::Octahedron { s } => out.push(*s),
+        Node::HexPrism { r, h, .. } => out.extend([*r, *h]),
         Node::Ellipsoid { radii } => out.extend(radii),
         Node::Transform { m, t, .. } => {
             out.extend(m);

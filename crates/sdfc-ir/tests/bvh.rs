@@ -55,3 +55,44 @@ fn the_hierarchy_keeps_every_shape() {
         check(root);
     }
 }
+
+/// The box `Bounds` gives `root` is `half` either side of the origin, within rounding: as
+/// tight as the shape, and containing it.
+fn check_box(root: &str, half: [f32; 3]) {
+    let p = support::lowered(&format!("Scene(root: {root})"), Options::default())
+        .unwrap_or_else(|e| panic!("{root}: {e}"));
+    let b = sdfc_ir::bounds::Bounds::new(&p.graph, &p.pool).of(p.root);
+    for (i, h) in half.into_iter().enumerate() {
+        assert!(
+            (b.hi[i] - h).abs() < 1e-3 && (b.lo[i] + h).abs() < 1e-3,
+            "{root}: axis {i} spans {}..{}, want ±{h}",
+            b.lo[i],
+            b.hi[i],
+        );
+    }
+}
+
+#[test]
+fn the_catalogue_primitives_are_bounded_by_their_own_boxes() {
+    // A hexagon's corners are 2 / sqrt(3) of its inradius out, on x (y for an x prism).
+    let corner = 2.0 / 3f32.sqrt();
+    check_box("Octahedron(size: 1.5)", [1.5; 3]);
+    check_box("HexPrism(radius: 1, half_height: 2)", [corner, 2.0, 1.0]);
+    check_box(
+        "HexPrism(radius: 1, half_height: 2, axis: X)",
+        [2.0, corner, 1.0],
+    );
+    check_box(
+        "HexPrism(radius: 1, half_height: 2, axis: Z)",
+        [corner, 1.0, 2.0],
+    );
+    check_box("Round(radius: 0.5, child: Octahedron(size: 1))", [1.5; 3]);
+    check_box(
+        "Round(radius: 0.5, child: HexPrism(radius: 1, half_height: 2))",
+        [corner + 0.5, 2.5, 1.5],
+    );
+    // The hierarchy built from those boxes keeps the shapes.
+    check(
+        "Round(radius: 0.3, child: Union([Translate(by: (2, 0, 0), child: HexPrism(radius: 1, half_height: 0.5, axis: X)), Translate(by: (-2, 0, 0), child: Octahedron(size: 1.2)), HexPrism(radius: 0.7, half_height: 1.5, axis: Z)]))",
+    );
+}

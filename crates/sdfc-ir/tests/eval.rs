@@ -70,6 +70,30 @@ fn primitives_match_analytic_distances() {
         ],
     );
     check(
+        "Octahedron(size: 1)",
+        &[
+            ([0.0, 0.0, 0.0], -1.0 / 3f32.sqrt()),
+            ([3.0, 0.0, 0.0], 2.0),
+            ([1.0, 1.0, 1.0], 2.0 / 3f32.sqrt()),
+            ([0.0, 2.0, 2.0], 1.5f32.hypot(1.5)),
+        ],
+    );
+    // Corners along x (2 / sqrt(3) of the inradius out), flat sides facing z.
+    check(
+        "HexPrism(radius: 1, half_height: 2)",
+        &[
+            ([0.0, 0.0, 0.0], -1.0),
+            ([0.0, 0.0, 3.0], 2.0),
+            ([3.0, 0.0, 0.0], 3.0 - 2.0 / 3f32.sqrt()),
+            ([0.0, 5.0, 0.0], 3.0),
+            ([0.0, 3.0, 2.0], 2f32.sqrt()),
+        ],
+    );
+    check(
+        "HexPrism(radius: 1, half_height: 2, axis: X)",
+        &[([5.0, 0.0, 0.0], 3.0), ([0.0, 0.0, 3.0], 2.0)],
+    );
+    check(
         "Plane(normal: (0, 1, 0), offset: -1)",
         &[([5.0, 0.0, 3.0], 1.0), ([0.0, -3.0, 0.0], -2.0)],
     );

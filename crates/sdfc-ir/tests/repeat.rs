@@ -109,6 +109,14 @@ fn symmetric_children_take_the_one_cell_path() {
         [false; 3]
     );
     assert_eq!(
+        near("Repeat(period: 4, child: Octahedron(size: 1))"),
+        [false; 3]
+    );
+    assert_eq!(
+        near("Repeat(period: 4, child: HexPrism(radius: 1, half_height: 1.5, axis: X))"),
+        [false; 3]
+    );
+    assert_eq!(
         near(
             "Repeat(period: (4, 4, 0), child: Translate(by: (0, 1, 0), child: Sphere(radius: 0.5)))"
         ),

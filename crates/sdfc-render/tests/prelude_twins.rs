@@ -294,6 +294,51 @@ fn twins() -> Vec<Twin> {
             tol: FLOAT,
         },
         Twin {
+            item: "sd_octahedron",
+            gpu: "o1(sd_octahedron(v3(0), f(3)))",
+            cpu: |a| vec![eval::sd_octahedron(v3(a, 0), a[3])],
+            // Inside, over a face, over the edges each of the three branches picks, at a vertex
+            // and beyond one, and far away.
+            cases: [
+                [0.0, 0.0, 0.0],
+                [0.5, 0.5, 0.5],
+                [1.0, 1.0, 1.0],
+                [0.2, 2.0, 1.5],
+                [1.5, 0.2, 2.0],
+                [2.0, 1.5, 0.2],
+                [0.0, 2.0, 0.0],
+                [-3.0, 0.1, 0.1],
+                [0.3, -0.4, 1.9],
+                [1e4, -2e4, 3e4],
+            ]
+            .into_iter()
+            .flat_map(|p| [2.0, 0.5].map(|s| [p.to_vec(), vec![s]].concat()))
+            .collect(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "sd_hex_prism",
+            gpu: "o1(sd_hex_prism(v3(0), f(3), f(4)))",
+            cpu: |a| vec![eval::sd_hex_prism(v3(a, 0), a[3], a[4])],
+            // The axial points plus a corner (2 / sqrt(3) along x), a flat side's middle (on z),
+            // beyond a corner and in the folded sixth of the hexagon.
+            cases: [
+                axial_points(),
+                vec![
+                    [1.1547005, 0.0, 0.0],
+                    [0.0, 1.0, 1.0],
+                    [2.0, 3.0, 0.1],
+                    [0.7, -0.5, 0.9],
+                    [-0.9, 2.5, -0.9],
+                ],
+            ]
+            .concat()
+            .into_iter()
+            .map(|p| [p.to_vec(), vec![1.0, 2.0]].concat())
+            .collect(),
+            tol: FLOAT,
+        },
+        Twin {
             item: "sd_ellipsoid",
             gpu: "o1(sd_ellipsoid(v3(0), v3(3)))",
             cpu: |a| vec![eval::sd_ellipsoid(v3(a, 0), v3(a, 3))],

@@ -335,3 +335,19 @@ fn a_bad_or_repeated_name_is_never_suggested() {
         ]
     );
 }
+
+#[test]
+#[rustfmt::skip]
+fn octahedron_and_hex_prism_sizes_must_be_positive() {
+    let expected: [(&str, &[&str]); 6] = [
+        ("Octahedron(size: 0)", &["1:30: `size` must be greater than 0, found 0"]),
+        ("Octahedron(size: \"sin(time)\")", &["1:30: `size` can reach -1 over time; it must stay above 0"]),
+        ("Octahedron(radius: 1)", &["1:24: unknown field `radius`"]),
+        ("HexPrism(radius: -1, half_height: 0)", &["1:30: `radius` must be greater than 0, found -1", "1:47: `half_height` must be greater than 0, found 0"]),
+        ("HexPrism(radius: 1, half_height: 1, axis: W)", &["1:55: unknown name `W`"]),
+        ("Union([Octahedron(size: 1), HexPrism(radius: 1, half_height: 0.5, axis: Z)])", &[]),
+    ];
+    for (root, errors) in expected {
+        check(&format!("Scene(root: {root})"), errors);
+    }
+}

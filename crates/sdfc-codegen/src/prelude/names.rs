@@ -47,6 +47,10 @@ names! {
     SdCapsule = "sd_capsule",
     /// Ellipsoid bound.
     SdEllipsoid = "sd_ellipsoid",
+    /// Exact regular octahedron.
+    SdOctahedron = "sd_octahedron",
+    /// Exact hexagonal prism along y.
+    SdHexPrism = "sd_hex_prism",
     /// Polynomial smooth minimum and its blend factor.
     SmoothMin = "smooth_min",
     /// GLSL-style modulo.

@@ -51,6 +51,11 @@ fn leaf(cx: &Ctx, n: N, p: &Ex) -> Option<Ex> {
             vec![swizzle(p.clone(), *axis), cx.e(*r), cx.e(*h)],
         ),
         Node::Ellipsoid { radii } => (Name::SdEllipsoid, vec![p.clone(), cx.v(*radii)]),
+        Node::Octahedron { s } => (Name::SdOctahedron, vec![p.clone(), cx.e(*s)]),
+        Node::HexPrism { r, h, axis } => (
+            Name::SdHexPrism,
+            vec![swizzle(p.clone(), *axis), cx.e(*r), cx.e(*h)],
+        ),
         _ => return None,
     };
     Some(Ex::prelude(name, args))

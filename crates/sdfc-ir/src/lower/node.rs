@@ -51,6 +51,18 @@ impl Lowerer<'_> {
                 h: self.scalar(half_height),
                 axis: axis.index() as u8,
             },
+            S::Octahedron { size } => Node::Octahedron {
+                s: self.scalar(size),
+            },
+            S::HexPrism {
+                radius,
+                half_height,
+                axis,
+            } => Node::HexPrism {
+                r: self.scalar(radius),
+                h: self.scalar(half_height),
+                axis: axis.index() as u8,
+            },
             S::Ellipsoid { radii } => Node::Ellipsoid {
                 radii: self.vector(radii),
             },

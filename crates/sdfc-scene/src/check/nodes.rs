@@ -134,6 +134,15 @@ impl Checker<'_> {
                 self.param(radius, "radius", Some(Positive));
                 self.param(half_height, "half_height", Some(NonNegative));
             }
+            Node::Octahedron { size } => self.param(size, "size", Some(Positive)),
+            Node::HexPrism {
+                radius,
+                half_height,
+                ..
+            } => {
+                self.param(radius, "radius", Some(Positive));
+                self.param(half_height, "half_height", Some(Positive));
+            }
             Node::Ellipsoid { radii } => self.param3(radii, "radii", Some(Positive)),
             Node::Translate { by, .. } => self.param3(by, "by", None),
             Node::Rotate {

@@ -98,6 +98,22 @@ pub enum Node {
         #[serde(default)]
         axis: Axis,
     },
+    /// The regular octahedron whose six vertices lie `size` from the centre on the axes.
+    Octahedron {
+        /// Distance from the centre to each vertex, > 0.
+        size: Scalar,
+    },
+    /// A regular hexagonal prism along `axis`.
+    HexPrism {
+        /// Distance from the axis to each flat side (the hexagon's inradius), > 0.
+        radius: Scalar,
+        /// Half the length along `axis`, > 0.
+        half_height: Scalar,
+        /// Direction of the prism's length. Two of the hexagon's corners point along x (along
+        /// y when `axis` is `X`); two of its flat sides face the remaining axis.
+        #[serde(default)]
+        axis: Axis,
+    },
     /// An ellipsoid with semi-axes `radii`; its field is a bound, exact only when all are equal.
     Ellipsoid {
         /// Semi-axes, each > 0.
@@ -252,6 +268,8 @@ impl Node {
             Node::Torus { .. } => "Torus",
             Node::Cylinder { .. } => "Cylinder",
             Node::Capsule { .. } => "Capsule",
+            Node::Octahedron { .. } => "Octahedron",
+            Node::HexPrism { .. } => "HexPrism",
             Node::Ellipsoid { .. } => "Ellipsoid",
             Node::Translate { .. } => "Translate",
             Node::Rotate { .. } => "Rotate",
