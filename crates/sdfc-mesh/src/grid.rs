@@ -32,7 +32,7 @@ pub enum GridError {
         /// Largest corner asked for.
         hi: [f32; 3],
     },
-    /// Zero cells, or more than [`MAX_CELLS`].
+    /// Zero cells, or more than `MAX_CELLS` (4,096) along the longest side.
     #[error(
         "a resolution of {0} cells along the longest side is out of range; expected 1 to {MAX_CELLS}"
     )]
