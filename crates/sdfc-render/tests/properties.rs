@@ -44,6 +44,9 @@ fn leaf() -> impl Strategy<Value = String> {
             .prop_map(|(r, h, ax)| format!("Cylinder(radius: {r}, half_height: {h}, axis: {ax})")),
         (pos(), pos()).prop_map(|(r, h)| format!("Capsule(radius: {r}, half_height: {h})")),
         (pos(), pos(), pos()).prop_map(|(x, y, z)| format!("Ellipsoid(radii: ({x}, {y}, {z}))")),
+        pos().prop_map(|s| format!("Octahedron(size: {s})")),
+        (pos(), pos(), axis())
+            .prop_map(|(r, h, ax)| format!("HexPrism(radius: {r}, half_height: {h}, axis: {ax})")),
     ]
 }
 
