@@ -35,6 +35,8 @@ pub struct Gpu {
 const COLOR: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 /// Primary-ray steps in red, shadow-ray steps in green.
 const STEPS: wgpu::TextureFormat = wgpu::TextureFormat::Rg32Float;
+/// Targets the fragment pass draws into.
+const DRAWN: wgpu::TextureUsages = wgpu::TextureUsages::RENDER_ATTACHMENT;
 /// Headless draws wait as long as the GPU takes: a software adapter compiles a scene of
 /// thousands of shapes for minutes on its first draw, and there is no window to keep alive.
 const WAIT: Option<std::time::Duration> = None;
@@ -253,15 +255,11 @@ impl<'g> Prepared<'g> {
     /// The colour target for `req` and the work that fills it.
     fn color_frame(&self, req: &Request) -> Result<(Offscreen, Work<'_>), RenderError> {
         match &self.kernel {
-            None => Ok((self.start(req, COLOR)?, Work::Draw(&self.color))),
+            None => Ok((self.start(req, COLOR, DRAWN)?, Work::Draw(&self.color))),
             Some(k) => {
-                self.check_size(req.width, req.height)?;
-                self.uniforms
-                    .write(&self.gpu.core.queue, &Uniforms::new(req));
-                let device = &self.gpu.core.device;
                 let storage = wgpu::TextureUsages::STORAGE_BINDING;
-                let target = Offscreen::with_usage(device, req.width, req.height, COLOR, storage);
-                let bind = k.bind(device, &self.uniforms, &target);
+                let target = self.start(req, COLOR, storage)?;
+                let bind = k.bind(&self.gpu.core.device, &self.uniforms, &target);
                 Ok((target, Work::Kernel(k, bind)))
             }
         }
@@ -280,15 +278,18 @@ impl<'g> Prepared<'g> {
     }
 
     /// Sets the uniforms for `req` and a target of `format` at its size.
-    fn start(&self, req: &Request, format: wgpu::TextureFormat) -> Result<Offscreen, RenderError> {
+    fn start(
+        &self,
+        req: &Request,
+        format: wgpu::TextureFormat,
+        usage: wgpu::TextureUsages,
+    ) -> Result<Offscreen, RenderError> {
         self.check_size(req.width, req.height)?;
         self.uniforms
             .write(&self.gpu.core.queue, &Uniforms::new(req));
-        Ok(Offscreen::new(
-            &self.gpu.core.device,
-            req.width,
-            req.height,
-            format,
+        let device = &self.gpu.core.device;
+        Ok(Offscreen::with_usage(
+            device, req.width, req.height, format, usage,
         ))
     }
 
@@ -373,7 +374,7 @@ impl<'g> Prepared<'g> {
         let pipeline = self.steps.as_ref().ok_or_else(|| {
             RenderError::Interface("the shader has no `fs_steps` entry point".into())
         })?;
-        let t = self.start(req, STEPS)?;
+        let t = self.start(req, STEPS, DRAWN)?;
         self.draw(&Work::Draw(pipeline), &t, true, None)?;
         let bytes = t.read(&self.gpu.core.device, WAIT)?;
         let f = |b: &[u8]| f32::from_le_bytes([b[0], b[1], b[2], b[3]]);
