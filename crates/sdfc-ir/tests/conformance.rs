@@ -6,7 +6,6 @@
 use glam::{Vec2, Vec3};
 use proptest::prelude::*;
 use sdfc_ir::eval::Frame;
-use sdfc_ir::{Options, Program};
 
 mod support;
 use support::cases;
@@ -56,20 +55,11 @@ fn iq_sd_hex_prism(p: Vec3, h: Vec2) -> f32 {
     d.x.max(d.y).min(0.0) + d.max(Vec2::ZERO).length()
 }
 
-fn program(root: &str, optimize: bool) -> Program {
-    let options = Options {
-        optimize,
-        ..Default::default()
-    };
-    support::lowered(&format!("Scene(root: {root})"), options)
-        .unwrap_or_else(|e| panic!("{root}: {e}"))
-}
-
 /// The scene `root`'s distance at `p` equals `reference`, folded and unfolded. The tolerance
 /// is f32 rounding: iq's constants are written to fewer digits than sdfc's.
 fn check(root: &str, p: Vec3, reference: f32) -> Result<(), TestCaseError> {
     for optimize in [true, false] {
-        let got = Frame::new(&program(root, optimize), 0.0).distance(p);
+        let got = Frame::new(&support::root(root, optimize), 0.0).distance(p);
         prop_assert!(
             (got - reference).abs() <= 2e-5 * (1.0 + reference.abs()),
             "{root} at {p}: sdfc {got}, iq {reference} (optimize {optimize})"

@@ -4,19 +4,9 @@
 use glam::Vec3;
 use proptest::prelude::*;
 use sdfc_ir::eval::Frame;
-use sdfc_ir::{Options, Program};
 
 mod support;
 use support::cases;
-
-fn program(root: &str, optimize: bool) -> Program {
-    let options = Options {
-        optimize,
-        ..Default::default()
-    };
-    support::lowered(&format!("Scene(root: {root})"), options)
-        .unwrap_or_else(|e| panic!("{root}: {e}"))
-}
 
 /// One example of every primitive and operator, including the warps the compiler corrects.
 const SHAPES: &[&str] = &[
@@ -60,7 +50,7 @@ proptest! {
 
     #[test]
     fn every_field_is_a_valid_distance_bound(shape in 0..SHAPES.len(), a in point(), dir in point(), len in 0.001f32..3.0) {
-        let p = program(SHAPES[shape], true);
+        let p = support::root(SHAPES[shape], true);
         let f = Frame::new(&p, 0.7);
         let b = a + dir.normalize_or_zero() * len;
         let (fa, fb) = (f.distance(a), f.distance(b));
@@ -71,8 +61,8 @@ proptest! {
 
     #[test]
     fn folding_does_not_change_the_field(shape in 0..SHAPES.len(), a in point()) {
-        let folded = program(SHAPES[shape], true);
-        let plain = program(SHAPES[shape], false);
+        let folded = support::root(SHAPES[shape], true);
+        let plain = support::root(SHAPES[shape], false);
         let (x, y) = (Frame::new(&folded, 1.3).distance(a), Frame::new(&plain, 1.3).distance(a));
         prop_assert!((x - y).abs() <= 1e-4 * (1.0 + x.abs()), "{}: {x} vs {y}", SHAPES[shape]);
     }
@@ -81,7 +71,7 @@ proptest! {
 #[test]
 fn the_compiler_reports_a_bound_of_at_most_one_for_every_scene() {
     for s in SHAPES {
-        let p = program(s, true);
+        let p = support::root(s, true);
         let mut b = sdfc_ir::bounds::Bounds::new(&p.graph, &p.pool);
         let l = sdfc_ir::lipschitz::lipschitz(&p.graph, &p.pool, &mut b, p.root);
         assert!(l <= 1.0 + 1e-4, "{s}: {l}");

@@ -19,6 +19,15 @@ pub fn point(half: Vec3) -> impl Strategy<Value = Vec3> {
     (-half.x..half.x, -half.y..half.y, -half.z..half.z).prop_map(|(x, y, z)| Vec3::new(x, y, z))
 }
 
+/// `Scene(root: ROOT)` lowered, folded or not; panics with the root on a diagnostic.
+pub fn root(root: &str, optimize: bool) -> Program {
+    let options = Options {
+        optimize,
+        ..Default::default()
+    };
+    lowered(&format!("Scene(root: {root})"), options).unwrap_or_else(|e| panic!("{root}: {e}"))
+}
+
 /// The scene `src` (which must parse and check) lowered with `options`, or lowering's
 /// diagnostics.
 pub fn lowered(src: &str, options: Options) -> Result<Program, String> {
