@@ -2,6 +2,7 @@
 //! the hand-written runtime prelude, and naga validation of everything it returns.
 
 pub mod ast;
+pub mod grid;
 pub mod prelude;
 pub mod print;
 mod scene;
@@ -14,6 +15,12 @@ use prelude::Name;
 
 pub use target::{Stage, Target};
 pub use validate::{ErrorKind, ValidationError};
+
+/// The words of the storage buffer that WGSL and GLSL 4.50 shaders of `program` read at
+/// group 0, binding 2 (docs/host-interface.md); empty when it has no baked grids.
+pub fn grid_data(program: &Program) -> Vec<u32> {
+    grid::data(program)
+}
 
 /// Generates shader source for `program`; the text has passed naga before it is returned.
 pub fn generate(
