@@ -637,6 +637,66 @@ vec2 polar_near(vec2 q, float n) {
     return vec2(c * q.x - s * q.y, s * q.x + c * q.y);
 }
 
+// @item grid_word
+/// Word i of the baked grids' storage buffer read as a float (docs/host-interface.md).
+float grid_word(int i) {
+    return uintBitsToFloat(grid_data[i]);
+}
+
+// @item grid_instance
+/// The exact distance at p of the baked instance whose record starts at word r: q = R p + t
+/// in its frame, then a ball (kind 0, its radius first) or an exact box of half sizes h.
+float grid_instance(int r, vec3 p) {
+    vec3 q = vec3(
+        dot(vec3(grid_word(r), grid_word(r + 1), grid_word(r + 2)), p) + grid_word(r + 3),
+        dot(vec3(grid_word(r + 4), grid_word(r + 5), grid_word(r + 6)), p) + grid_word(r + 7),
+        dot(vec3(grid_word(r + 8), grid_word(r + 9), grid_word(r + 10)), p) + grid_word(r + 11)
+    );
+    vec3 h = vec3(grid_word(r + 12), grid_word(r + 13), grid_word(r + 14));
+    if ((grid_data[r + 15] & 255u) == 0u) {
+        return length(q) - h.x;
+    }
+    return sd_box(q, h);
+}
+
+// @item grid_nearest
+/// Baked grid g's field at p (its block starts at word g): the nearest instance listed in
+/// the cell of q, p's nearest point of the grid, carried out by sqrt(d^2 + |p - q|^2) beyond
+/// the grid, so it never exceeds the flat union's distance. y is that instance's material
+/// code (its material plus 1, or 0 where it takes its union's).
+vec2 grid_nearest(vec3 p, int g) {
+    vec3 lo = vec3(grid_word(g), grid_word(g + 1), grid_word(g + 2));
+    float cell = grid_word(g + 3);
+    ivec3 res = ivec3(int(grid_data[g + 4]), int(grid_data[g + 5]), int(grid_data[g + 6]));
+    vec3 q = clamp(p, lo, lo + vec3(res) * cell);
+    ivec3 c = clamp(ivec3(floor((q - lo) / cell)), ivec3(0), res - ivec3(1));
+    int k = g + 8 + c.x + res.x * (c.y + res.y * c.z);
+    int items = g + 9 + res.x * res.y * res.z;
+    int records = g + int(grid_data[g + 7]);
+    int end = int(grid_data[k + 1]);
+    float best = 3.0e38;
+    uint code = 0u;
+    for (int i = int(grid_data[k]); i < end; i = i + 1) {
+        int r = records + 16 * int(grid_data[items + i]);
+        float d = grid_instance(r, q);
+        if (d < best) {
+            best = d;
+            code = grid_data[r + 15] >> 8u;
+        }
+    }
+    float e = length(p - q);
+    if (e > 0.0) {
+        best = sqrt(best * best + e * e);
+    }
+    return vec2(best, float(code));
+}
+
+// @item grid_distance
+/// Baked grid g's field at p: grid_nearest's distance alone.
+float grid_distance(vec3 p, int g) {
+    return grid_nearest(p, g).x;
+}
+
 // @item sample_union
 Sample sample_union(Sample a, Sample b) {
     if (b.d < a.d) {

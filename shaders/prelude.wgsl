@@ -635,6 +635,66 @@ fn polar_near(q: vec2<f32>, n: f32) -> vec2<f32> {
     return vec2<f32>(c * q.x - s * q.y, s * q.x + c * q.y);
 }
 
+// @item grid_word
+/// Word i of the baked grids' storage buffer read as a float (docs/host-interface.md).
+fn grid_word(i: i32) -> f32 {
+    return bitcast<f32>(grid_data[i]);
+}
+
+// @item grid_instance
+/// The exact distance at p of the baked instance whose record starts at word r: q = R p + t
+/// in its frame, then a ball (kind 0, its radius first) or an exact box of half sizes h.
+fn grid_instance(r: i32, p: vec3<f32>) -> f32 {
+    let q = vec3<f32>(
+        dot(vec3<f32>(grid_word(r), grid_word(r + 1), grid_word(r + 2)), p) + grid_word(r + 3),
+        dot(vec3<f32>(grid_word(r + 4), grid_word(r + 5), grid_word(r + 6)), p) + grid_word(r + 7),
+        dot(vec3<f32>(grid_word(r + 8), grid_word(r + 9), grid_word(r + 10)), p) + grid_word(r + 11)
+    );
+    let h = vec3<f32>(grid_word(r + 12), grid_word(r + 13), grid_word(r + 14));
+    if ((grid_data[r + 15] & 255u) == 0u) {
+        return length(q) - h.x;
+    }
+    return sd_box(q, h);
+}
+
+// @item grid_nearest
+/// Baked grid g's field at p (its block starts at word g): the nearest instance listed in
+/// the cell of q, p's nearest point of the grid, carried out by sqrt(d^2 + |p - q|^2) beyond
+/// the grid, so it never exceeds the flat union's distance. y is that instance's material
+/// code (its material plus 1, or 0 where it takes its union's).
+fn grid_nearest(p: vec3<f32>, g: i32) -> vec2<f32> {
+    let lo = vec3<f32>(grid_word(g), grid_word(g + 1), grid_word(g + 2));
+    let cell = grid_word(g + 3);
+    let res = vec3<i32>(i32(grid_data[g + 4]), i32(grid_data[g + 5]), i32(grid_data[g + 6]));
+    let q = clamp(p, lo, lo + vec3<f32>(res) * cell);
+    let c = clamp(vec3<i32>(floor((q - lo) / cell)), vec3<i32>(0), res - vec3<i32>(1));
+    let k = g + 8 + c.x + res.x * (c.y + res.y * c.z);
+    let items = g + 9 + res.x * res.y * res.z;
+    let records = g + i32(grid_data[g + 7]);
+    let end = i32(grid_data[k + 1]);
+    var best = 3.0e38;
+    var code = 0u;
+    for (var i = i32(grid_data[k]); i < end; i = i + 1) {
+        let r = records + 16 * i32(grid_data[items + i]);
+        let d = grid_instance(r, q);
+        if (d < best) {
+            best = d;
+            code = grid_data[r + 15] >> 8u;
+        }
+    }
+    let e = length(p - q);
+    if (e > 0.0) {
+        best = sqrt(best * best + e * e);
+    }
+    return vec2<f32>(best, f32(code));
+}
+
+// @item grid_distance
+/// Baked grid g's field at p: grid_nearest's distance alone.
+fn grid_distance(p: vec3<f32>, g: i32) -> f32 {
+    return grid_nearest(p, g).x;
+}
+
 // @item sample_union
 fn sample_union(a: Sample, b: Sample) -> Sample {
     if (b.d < a.d) {

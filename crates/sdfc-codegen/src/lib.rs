@@ -49,7 +49,12 @@ fn generate_for(
     if stage == Stage::Vertex {
         return vertex(target, &header);
     }
-    let code = scene::generate(program, stats);
+    let code = scene::generate(program, stats, target.reads_grids());
+    let grid = if code.reads_grids {
+        target.grid_binding()
+    } else {
+        ""
+    };
     let lang = target.lang();
     let roots: &[Name] = if stats {
         &[Name::PixelSteps, Name::CountShadowStep]
@@ -61,7 +66,7 @@ fn generate_for(
     let out = match target {
         Target::Wgsl => {
             let text = format!(
-                "{header}\n{}\n{body}\n{}",
+                "{header}\n{}{grid}\n{body}\n{}",
                 target::WGSL_UNIFORMS,
                 target::WGSL_ENTRIES
             );
@@ -69,7 +74,7 @@ fn generate_for(
             return Ok(text);
         }
         Target::Glsl450 => format!(
-            "#version 450\n{header}\n{}\n{body}\n{}",
+            "#version 450\n{header}\n{}{grid}\n{body}\n{}",
             target::GLSL450_UNIFORMS,
             target::GLSL450_MAIN
         ),
@@ -99,7 +104,7 @@ fn generate_for(
     // naga reads only GLSL 4.40+, so the shared body is validated inside the 4.50 wrapper;
     // the dialect headers are checked by glslangValidator in the test suite.
     let wrapped = format!(
-        "#version 450\n{}\n{body}\n{}",
+        "#version 450\n{}{grid}\n{body}\n{}",
         target::GLSL450_UNIFORMS,
         target::GLSL450_MAIN
     );

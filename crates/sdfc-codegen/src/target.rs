@@ -60,6 +60,22 @@ impl Target {
         }
     }
 
+    /// Whether shaders for this target walk baked grids through the storage buffer at
+    /// binding 2; the others (no storage buffers in GLSL 3.30, WebGL2 or Shadertoy)
+    /// evaluate a grid's union flat.
+    pub fn reads_grids(self) -> bool {
+        matches!(self, Target::Wgsl | Target::Glsl450)
+    }
+
+    /// The declaration of the grids' storage buffer, for a target that [reads
+    /// grids](Target::reads_grids).
+    pub fn grid_binding(self) -> &'static str {
+        match self {
+            Target::Wgsl => WGSL_GRID_BINDING,
+            _ => GLSL450_GRID_BINDING,
+        }
+    }
+
     /// The language family.
     pub fn lang(self) -> Lang {
         if self == Target::Wgsl {
@@ -149,6 +165,20 @@ struct Uniforms {
 }
 
 @group(0) @binding(0) var<uniform> u: Uniforms;
+";
+
+/// The WGSL storage buffer of the baked grids' words (crates/sdfc-codegen/src/grid.rs).
+pub const WGSL_GRID_BINDING: &str = "
+// The baked grids' words (docs/host-interface.md, \"Baked grids\"): bound by the host.
+@group(0) @binding(2) var<storage, read> grid_data: array<u32>;
+";
+
+/// The GLSL 4.50 storage block of the baked grids' words.
+pub const GLSL450_GRID_BINDING: &str = "
+// The baked grids' words (docs/host-interface.md, \"Baked grids\"): bound by the host.
+layout(std430, set = 0, binding = 2) readonly buffer GridData {
+    uint grid_data[];
+};
 ";
 
 /// WGSL entry points.

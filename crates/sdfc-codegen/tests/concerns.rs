@@ -472,3 +472,63 @@ fn displacement() {
         );
     }
 }
+
+/// A union of `n` instances on a 9-wide lattice beside a ground plane: balls, turned boxes
+/// and scaled cubes, every fourth painted "red", the rest taking the union's "blue".
+fn crowd(n: usize) -> String {
+    let mut children = vec!["Plane(normal: (0, 1, 0), offset: -2)".to_string()];
+    for i in 0..n {
+        let (x, z) = ((i % 9) as f32 * 1.5 - 6.0, (i / 9) as f32 * 1.5 - 6.0);
+        let shape = match i % 3 {
+            0 => "Sphere(radius: 0.5)".to_string(),
+            1 => "Rotate(axis: (0, 1, 0), degrees: 30, child: Box(half_size: (0.3, 0.4, 0.5)))"
+                .to_string(),
+            _ => "Scale(by: 0.5, child: Box(half_size: 1))".to_string(),
+        };
+        let shape = if i % 4 == 0 {
+            format!("Material(name: \"red\", child: {shape})")
+        } else {
+            shape
+        };
+        children.push(format!("Translate(by: ({x}, 0, {z}), child: {shape})"));
+    }
+    scene(
+        &format!(
+            "Material(name: \"blue\", child: Union([{}]))",
+            children.join(", ")
+        ),
+        "materials: {\"red\": (color: (1, 0, 0)), \"blue\": (color: (0, 0, 1))}",
+    )
+}
+
+#[test]
+fn baked_grids() {
+    let mut accel = Accel::default();
+    accel.grid = true;
+    // The walk and the sample's material choice; the plane stays beside the grid.
+    check("grid_crowd", &crowd(70), accel);
+    let loaded = sdfc_scene::from_bytes("test.ron", crowd(70).as_bytes()).expect("it loads");
+    let program = sdfc_ir::compile_with(&loaded, accel).expect("it lowers");
+    assert_eq!(program.grids.len(), 1);
+    for target in Target::ALL {
+        let text = sdfc_codegen::generate(&program, target, Stage::Fragment)
+            .unwrap_or_else(|e| panic!("{target:?}: {e}"));
+        // Storage buffers: WGSL and GLSL 4.50 walk the grid, the others keep the flat union.
+        assert_eq!(
+            text.contains("grid_distance(p, GRID0)"),
+            target.reads_grids(),
+            "{target:?}"
+        );
+        assert_eq!(
+            text.contains("grid_data"),
+            target.reads_grids(),
+            "{target:?}"
+        );
+    }
+    // Fewer instances than a grid needs: no grid, no binding.
+    let loaded = sdfc_scene::from_bytes("test.ron", crowd(20).as_bytes()).expect("it loads");
+    let program = sdfc_ir::compile_with(&loaded, accel).expect("it lowers");
+    let text = sdfc_codegen::generate(&program, Target::Wgsl, Stage::Fragment).expect("valid");
+    assert!(!text.contains("grid_data"));
+    assert!(sdfc_codegen::grid_data(&program).is_empty());
+}

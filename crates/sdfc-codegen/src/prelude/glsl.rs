@@ -339,12 +339,17 @@ impl<'t> Printer<'t, '_> {
             "let" | "var" | "const" => return self.declaration(i),
             "select" if call => return self.select(i),
             "if" | "while" => return self.condition(i),
+            "bitcast" if self.is_float_bitcast(i) => {
+                // The grids' words are u32s; GLSL 3.30 and ES 3.00 have the same reading.
+                let close = self.expect(self.expect(self.expect(i + 1, "<")?, "f32")?, ">")?;
+                return Ok(("uintBitsToFloat".to_string(), close));
+            }
             "loop" | "continuing" | "switch" | "override" | "alias" | "discard" | "ptr"
             | "bitcast" | "array" | "atomic" | "const_assert" => {
                 return Err((
                     t.at,
                     format!(
-                        "`{}` is outside what the translator handles (fn, struct, const, let, var, if, for, while, break, continue, return)",
+                        "`{}` is outside what the translator handles (fn, struct, const, let, var, if, for, while, break, continue, return, bitcast<f32> of a u32)",
                         t.text
                     ),
                 ));
@@ -379,6 +384,16 @@ impl<'t> Printer<'t, '_> {
             }
         }
         Ok((t.text.to_string(), i + 1))
+    }
+
+    /// Whether `bitcast` at `i` is `bitcast<f32>(...)`: its argument must be a u32, which
+    /// naga checks when it types the item.
+    fn is_float_bitcast(&self, i: usize) -> bool {
+        let lt = self.sig(i + 1);
+        let ty = self.sig(lt + 1);
+        let gt = self.sig(ty + 1);
+        let at = |k: usize, s: &str| self.toks.get(k).is_some_and(|t| t.is(s));
+        at(lt, "<") && at(ty, "f32") && at(gt, ">")
     }
 
     /// `if`/`while` with the parentheses GLSL needs (WGSL may leave them out).

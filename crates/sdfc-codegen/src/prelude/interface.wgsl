@@ -3,6 +3,10 @@
 // (crates/sdfc-codegen/src/prelude/translate.rs). Never emitted: a name the prelude takes
 // from the scene code is added here with its generated type.
 
+// The baked grids' words (crates/sdfc-codegen/src/grid.rs), which the host binds where the
+// program has grids; only the grid items read them.
+@group(0) @binding(2) var<storage, read> grid_data: array<u32>;
+
 const MAX_STEPS: i32 = 1;
 const HIT_EPSILON: f32 = 1.0;
 const MAX_DISTANCE: f32 = 1.0;

@@ -152,6 +152,10 @@ names! {
     PolarFold = "polar_fold",
     /// The neighbouring sector's point for polar repetition.
     PolarNear = "polar_near",
+    /// A baked grid's field and its nearest instance's material code.
+    GridNearest = "grid_nearest",
+    /// A baked grid's field.
+    GridDistance = "grid_distance",
     /// Union of two samples.
     SampleUnion = "sample_union",
     /// Intersection of two samples.

@@ -235,6 +235,14 @@ mod tests {
     }
 
     #[test]
+    fn a_float_read_of_a_word_is_uint_bits_to_float() {
+        check(
+            "fn f(w: u32) -> f32 {\n    return bitcast<f32>(w) + bitcast< f32 >(w >> 1u);\n}",
+            "float f(uint w) {\n    return uintBitsToFloat(w) + uintBitsToFloat(w >> 1u);\n}",
+        );
+    }
+
+    #[test]
     fn a_var_without_a_value_starts_at_zero_as_in_wgsl() {
         check(
             "fn f() -> vec3<f32> {\n    var v: vec3<f32>;\n    var i: i32;\n    return v * f32(i);\n}",
@@ -314,7 +322,11 @@ mod tests {
         );
         check_error(
             "fn f(x: f32) -> f32 {\n    loop {\n        break;\n    }\n    return x;\n}",
-            "shaders/prelude.wgsl:5:5: item x: `loop` is outside what the translator handles (fn, struct, const, let, var, if, for, while, break, continue, return)",
+            "shaders/prelude.wgsl:5:5: item x: `loop` is outside what the translator handles (fn, struct, const, let, var, if, for, while, break, continue, return, bitcast<f32> of a u32)",
+        );
+        check_error(
+            "fn f(x: f32) -> u32 {\n    return bitcast<u32>(x);\n}",
+            "shaders/prelude.wgsl:5:12: item x: `bitcast` is outside what the translator handles (fn, struct, const, let, var, if, for, while, break, continue, return, bitcast<f32> of a u32)",
         );
         check_error(
             "fn f(x: f32) -> f32 {\n    return x + UNKNOWN;\n}",

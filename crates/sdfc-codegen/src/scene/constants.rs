@@ -27,8 +27,9 @@ macro_rules! table {
     };
 }
 
-/// Every constant the scene's code and the prelude read.
-pub fn constants(p: &Program) -> Vec<Const> {
+/// Every constant the scene's code and the prelude read; `grids`: each baked grid's first
+/// word in the storage buffer, `GRIDn`.
+pub fn constants(p: &Program, grids: bool) -> Vec<Const> {
     let s = p.settings;
     let k = p.march_constants();
     let a = p.accel;
@@ -62,6 +63,21 @@ pub fn constants(p: &Program) -> Vec<Const> {
         all.extend(table! {
             SHADOW_DARK = Ex::F(sdfc_ir::SHADOW_DARK), "A shadow ray this dark is fully dark.";
         });
+    }
+    if grids {
+        for (g, base) in crate::grid::bases(p).into_iter().enumerate() {
+            let (_, grid) = &p.grids[g];
+            all.push(Const {
+                name: format!("GRID{g}"),
+                ty: Ty::I32,
+                value: Ex::I(base as i32),
+                doc: format!(
+                    "Where baked grid {g} starts in grid_data: {} instances in {} cells.",
+                    grid.children.len(),
+                    grid.cells()
+                ),
+            });
+        }
     }
     all
 }

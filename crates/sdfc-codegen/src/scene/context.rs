@@ -20,6 +20,9 @@ pub struct Ctx<'p> {
     pub p: &'p Program,
     /// Each definition's function name, by definition index.
     def_names: Vec<String>,
+    /// Whether the target reads the baked grids' storage buffer (WGSL, GLSL 4.50); other
+    /// targets evaluate a grid's union flat.
+    grids: bool,
 }
 
 /// `name` as a lower-case identifier, every other character an underscore.
@@ -52,7 +55,7 @@ pub fn swizzle(p: Ex, axis: u8) -> Ex {
 impl<'p> Ctx<'p> {
     /// Names the definitions: `sdf_NAME`, with the index where two names map to one
     /// identifier.
-    pub fn new(p: &'p Program) -> Self {
+    pub fn new(p: &'p Program, grids: bool) -> Self {
         let mut taken: BTreeSet<String> = ["sdf_scene".to_string()].into();
         let def_names = p
             .defs
@@ -67,7 +70,20 @@ impl<'p> Ctx<'p> {
                 name
             })
             .collect();
-        Ctx { p, def_names }
+        Ctx {
+            p,
+            def_names,
+            grids,
+        }
+    }
+
+    /// The number of the baked grid that union `n` is walked through, where the target
+    /// reads grids; its constant is `GRIDn`.
+    pub fn grid(&self, n: N) -> Option<usize> {
+        if !self.grids {
+            return None;
+        }
+        self.p.grids.iter().position(|(m, _)| *m == n)
     }
 
     /// The function name of definition `def`.

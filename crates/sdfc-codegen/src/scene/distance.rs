@@ -191,6 +191,20 @@ impl Distances<'_, '_> {
                 combine,
             )
         };
+        if let Some(g) = cx.grid(n) {
+            // The instances through the grid, the union's other children as they are.
+            let walk = Ex::prelude(Name::GridDistance, vec![p.clone(), grid_const(g)]);
+            let mut d = b.bind(Slot::Distance, walk, Some(grid_comment(cx, g)));
+            for &r in &cx.p.grids[g].1.rest {
+                let e = self.dist(b, r, p, own_def);
+                d = min(d, e);
+            }
+            return if d.is_atom() {
+                d
+            } else {
+                b.bind(Slot::Distance, d, comment)
+            };
+        }
         let value = match node {
             Node::Union(c) if self.has_bounded(c) => {
                 let name = self.bounded_union(n, c, own_def);
@@ -442,6 +456,23 @@ impl Distances<'_, '_> {
             body: b.stmts,
         }
     }
+}
+
+/// `GRIDg`, where baked grid `g` starts in the storage buffer.
+pub fn grid_const(g: usize) -> Ex {
+    Ex::var(format!("GRID{g}"))
+}
+
+/// The trailing comment of a grid walk: what the grid holds.
+pub fn grid_comment(cx: &Ctx, g: usize) -> String {
+    let grid = &cx.p.grids[g].1;
+    format!(
+        "{} instances through baked grid {g} ({}x{}x{} cells)",
+        grid.children.len(),
+        grid.res[0],
+        grid.res[1],
+        grid.res[2]
+    )
 }
 
 /// A doc line naming the Lipschitz correction inside `start`'s own body, if any.

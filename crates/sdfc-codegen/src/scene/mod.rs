@@ -40,11 +40,14 @@ pub struct SceneCode {
     pub finish: Vec<Function>,
     /// The prelude variants the program's accelerations select.
     pub variants: [Variant; 4],
+    /// Whether the code reads the baked grids' storage buffer, which the host binds.
+    pub reads_grids: bool,
 }
 
-/// Builds the scene's functions; `counted` selects the step-statistics prelude.
-pub fn generate(p: &Program, counted: bool) -> SceneCode {
-    let cx = Ctx::new(p);
+/// Builds the scene's functions; `counted` selects the step-statistics prelude, and `grids`
+/// walks the baked grids through the storage buffer instead of their unions' flat code.
+pub fn generate(p: &Program, counted: bool, grids: bool) -> SceneCode {
+    let cx = Ctx::new(p, grids);
     let mut module = Module::new(cx.def_names());
     let mut d = Distances {
         cx: &cx,
@@ -65,12 +68,18 @@ pub fn generate(p: &Program, counted: bool) -> SceneCode {
     let mut surfaces = Surfaces::new(d);
     let sample = surfaces.sample_function();
     let used = std::mem::take(&mut surfaces.used);
+    // The helpers sample_scene calls may call the materials (a grid's sample does), and
+    // GLSL needs a function defined before its use.
+    let waiting = module.take_pending();
     for m in used {
         module.push(surface::material_function(&cx, m));
     }
+    for f in waiting {
+        module.push(f);
+    }
     module.push(sample);
     SceneCode {
-        consts: constants::constants(p),
+        consts: constants::constants(p, grids),
         early: module.finish(),
         // The finishing hooks first: a sky light calls scene_occlusion.
         late: [
@@ -83,6 +92,7 @@ pub fn generate(p: &Program, counted: bool) -> SceneCode {
         .concat(),
         finish: finish::mirror_function(p).into_iter().collect(),
         variants: Variant::select(&p.accel, counted, !p.settings.finish.is_plain()),
+        reads_grids: grids && !p.grids.is_empty(),
     }
 }
 

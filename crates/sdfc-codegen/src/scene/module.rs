@@ -17,6 +17,9 @@ pub enum Helper {
     Bounds,
     /// A repeated child evaluated in several cells (numbered among these).
     Cell,
+    /// The sample of a baked grid's union: its nearest instance's material (numbered among
+    /// these).
+    Grid,
 }
 
 impl Helper {
@@ -25,6 +28,7 @@ impl Helper {
             Helper::Part => "sdf_part",
             Helper::Bounds => "sdf_bounds",
             Helper::Cell => "sdf_cell",
+            Helper::Grid => "sample_grid",
         }
     }
 }
@@ -62,6 +66,11 @@ impl Module {
     pub fn push(&mut self, f: Function) {
         self.functions.append(&mut self.pending);
         self.functions.push(f);
+    }
+
+    /// The helpers waiting for the next pushed function, taken out to be pushed later.
+    pub fn take_pending(&mut self) -> Vec<Function> {
+        std::mem::take(&mut self.pending)
     }
 
     /// The functions, in emission order.

@@ -10,7 +10,8 @@ use sdfc_ir::node::{N, Node};
 
 use super::body::{Body, Slot};
 use super::context::{Ctx, lit3};
-use super::distance::{Distances, edge, signed};
+use super::distance::{Distances, edge, grid_comment, grid_const, signed};
+use super::module::Helper;
 use super::space::{post, space};
 use crate::ast::{Ex, Function, St, Ty};
 use crate::prelude::Name;
@@ -61,6 +62,16 @@ impl<'a, 'p> Surfaces<'a, 'p> {
         }
         let node = cx.p.graph.node(n);
         let comment = cx.origin(n);
+        if let Some(g) = cx.grid(n) {
+            // The nearest instance's material through the grid, then the other children.
+            let f = self.grid_sample_function(g, material);
+            let mut acc = Ex::scene(f, vec![p.clone(), Ex::var("pw")]);
+            for &r in &cx.p.grids[g].1.rest {
+                let s = self.sample(b, r, p, material);
+                acc = Ex::prelude(Name::SampleUnion, vec![acc, s]);
+            }
+            return b.bind(Slot::Sample, acc, comment);
+        }
         let value = match node {
             Node::Paint { material, child } => return self.sample(b, *child, p, *material),
             Node::Def { child, .. } => return self.sample(b, *child, p, material),
@@ -196,6 +207,51 @@ impl<'a, 'p> Surfaces<'a, 'p> {
             }
         };
         b.bind(Slot::Sample, value, comment)
+    }
+
+    /// `sample_gridN(p, pw)`: baked grid `g`'s sample at its local point `p` (world point
+    /// `pw`), painted with its nearest instance's material, `inherited` where that has none.
+    fn grid_sample_function(&mut self, g: usize, inherited: u32) -> String {
+        let cx = self.d.cx;
+        let grid = &cx.p.grids[g].1;
+        let nearest = Ex::prelude(Name::GridNearest, vec![Ex::var("p"), grid_const(g)]);
+        let mut body = vec![St::Let {
+            name: "g".into(),
+            ty: Ty::Vec2,
+            value: nearest,
+            comment: Some(format!("{}; y: its material code", grid_comment(cx, g))),
+        }];
+        let codes = crate::grid::codes(cx.p, grid);
+        let mut sample = |code: u32| {
+            let m = code.checked_sub(1).unwrap_or(inherited);
+            self.used.insert(m);
+            Ex::scene(
+                material_name(cx, m),
+                vec![Ex::var("pw"), Ex::var("g").member("x")],
+            )
+        };
+        let (last, first) = codes.split_last().expect("a grid has instances");
+        for &code in first {
+            body.push(St::IfLess {
+                lhs: Ex::var("g").member("y"),
+                rhs: Ex::F(code as f32 + 0.5),
+                then: vec![St::Return(sample(code))],
+                otherwise: vec![],
+            });
+        }
+        body.push(St::Return(sample(*last)));
+        let (name, _) = self.d.module.name_helper(Helper::Grid);
+        let f = Function {
+            doc: vec![format!(
+                "Baked grid {g}'s sample: its nearest instance's distance and material."
+            )],
+            name: name.clone(),
+            params: vec![("p".into(), Ty::Vec3), ("pw".into(), Ty::Vec3)],
+            ret: Ty::Sample,
+            body,
+        };
+        self.d.module.add_helper(Helper::Grid, None, f);
+        name
     }
 
     /// `sample_scene(pw)`.
