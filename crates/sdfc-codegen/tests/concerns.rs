@@ -503,8 +503,10 @@ fn crowd(n: usize) -> String {
 
 #[test]
 fn baked_grids() {
-    let mut accel = Accel::default();
-    accel.grid = true;
+    let accel = Accel {
+        grid: true,
+        ..Accel::default()
+    };
     // The walk and the sample's material choice; the plane stays beside the grid.
     check("grid_crowd", &crowd(70), accel);
     let loaded = sdfc_scene::from_bytes("test.ron", crowd(70).as_bytes()).expect("it loads");

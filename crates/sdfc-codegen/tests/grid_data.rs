@@ -51,8 +51,10 @@ fn instances(n: usize) -> Program {
         children.join(", ")
     );
     let loaded = sdfc_scene::from_bytes("instances.ron", src.as_bytes()).expect("it loads");
-    let mut accel = Accel::default();
-    accel.grid = true;
+    let accel = Accel {
+        grid: true,
+        ..Accel::default()
+    };
     sdfc_ir::compile_with(&loaded, accel).expect("it lowers")
 }
 
