@@ -135,6 +135,22 @@ pub enum RenderError {
         /// The largest side allowed.
         max: u32,
     },
+    /// The baked grids' words are larger than one storage-buffer binding on this device.
+    #[error(
+        "the baked grids' data is {bytes} bytes, more than this device binds as one storage buffer ({limit} bytes); build without `grid` in --accel"
+    )]
+    GridTooLarge {
+        /// The words' size in bytes.
+        bytes: u64,
+        /// The device's limit in bytes.
+        limit: u64,
+    },
+    /// The program has baked grids, and the device has no storage buffers in fragment
+    /// shaders to bind them at binding 2.
+    #[error(
+        "the program has baked grids, whose data the shaders read from a storage buffer, and this device has no storage buffers in fragment shaders; build without `grid` in --accel"
+    )]
+    NoGridBinding,
     /// The PNG could not be written.
     #[error("cannot write `{path}`: {reason}")]
     Write {

@@ -123,7 +123,12 @@ pub fn measure(
     match &dev {
         Device::Gpu(gpu) => {
             let prepared = match shader {
-                Some(s) => gpu.prepare_wgsl(&s.source, &s.path),
+                // A hand-written shader of a scene with baked grids walks the same words.
+                Some(s) => gpu.prepare_wgsl_with_grid(
+                    &s.source,
+                    &s.path,
+                    &sdfc_codegen::grid_data(program),
+                ),
                 None => gpu.prepare(program, sdfc_render::gpu::ShaderPath::Wgsl),
             }
             .and_then(|p| p.with_pass(pass))

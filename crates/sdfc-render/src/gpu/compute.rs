@@ -5,7 +5,7 @@
 //! kernel where the device has compute shaders. The picture is the same: the same function
 //! at the same pixel centres, stored through the same unorm conversion.
 
-use super::pipeline::{Interface, UniformBlock};
+use super::pipeline::{self, GRID_BINDING, Interface, UniformBlock};
 use super::readback::Offscreen;
 use crate::RenderError;
 
@@ -139,26 +139,32 @@ impl Kernel {
             ty,
             count: None,
         };
+        let mut entries = vec![
+            entry(
+                0,
+                wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+            ),
+            entry(
+                1,
+                wgpu::BindingType::StorageTexture {
+                    access: wgpu::StorageTextureAccess::WriteOnly,
+                    format: wgpu::TextureFormat::Rgba8Unorm,
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                },
+            ),
+        ];
+        // The kernel runs the fragment code, so it sees the grid wherever the fragment
+        // stage does.
+        if interface.has_grid_binding() {
+            entries.push(pipeline::grid_entry(wgpu::ShaderStages::COMPUTE));
+        }
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("sdfc kernel"),
-            entries: &[
-                entry(
-                    0,
-                    wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Uniform,
-                        has_dynamic_offset: false,
-                        min_binding_size: None,
-                    },
-                ),
-                entry(
-                    1,
-                    wgpu::BindingType::StorageTexture {
-                        access: wgpu::StorageTextureAccess::WriteOnly,
-                        format: wgpu::TextureFormat::Rgba8Unorm,
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                    },
-                ),
-            ],
+            entries: &entries,
         });
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -180,7 +186,7 @@ impl Kernel {
         }
     }
 
-    /// The bindings of one frame: `uniforms` and `target` (made with
+    /// The bindings of one frame: `uniforms` (with its grid buffer) and `target` (made with
     /// [`Offscreen::with_usage`]).
     pub fn bind(
         &self,
@@ -189,19 +195,26 @@ impl Kernel {
         target: &Offscreen,
     ) -> wgpu::BindGroup {
         let view = target.view();
+        let mut entries = vec![
+            wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniforms.buffer().as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 1,
+                resource: wgpu::BindingResource::TextureView(&view),
+            },
+        ];
+        if let Some(grid) = uniforms.grid_buffer() {
+            entries.push(wgpu::BindGroupEntry {
+                binding: GRID_BINDING,
+                resource: grid.as_entire_binding(),
+            });
+        }
         device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("sdfc kernel"),
             layout: &self.layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: uniforms.buffer().as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: wgpu::BindingResource::TextureView(&view),
-                },
-            ],
+            entries: &entries,
         })
     }
 

@@ -85,7 +85,7 @@ impl Gpu {
         self.core.info.device_type == wgpu::DeviceType::Cpu
     }
 
-    /// Builds the pipelines for `program`.
+    /// Builds the pipelines for `program`, bound to its baked grids' words.
     pub fn prepare(
         &self,
         program: &Program,
@@ -102,12 +102,19 @@ impl Gpu {
         path: ShaderPath,
     ) -> Result<Prepared<'_>, RenderError> {
         let text = sdfc_codegen::generate_with_steps(program)?;
+        let grid = sdfc_codegen::grid_data(program);
         let i = &self.interface;
         let wgsl = i.module("sdfc wgsl", wgpu::ShaderSource::Wgsl(Cow::Borrowed(&text)))?;
         match path {
             ShaderPath::Wgsl => {
                 let kernel = self.kernel(&text, "sdfc wgsl")?;
-                self.pipelines((&wgsl, "vs_main"), (&wgsl, "fs_main"), Some(&wgsl), kernel)
+                self.pipelines(
+                    (&wgsl, "vs_main"),
+                    (&wgsl, "fs_main"),
+                    Some(&wgsl),
+                    kernel,
+                    &grid,
+                )
             }
             ShaderPath::Glsl450 => {
                 let glsl = |stage: Stage, naga_stage, label| {
@@ -129,14 +136,26 @@ impl Gpu {
                     wgpu::naga::ShaderStage::Vertex,
                     "sdfc glsl450 vertex",
                 )?;
-                self.pipelines((&vs, "main"), (&fs, "main"), Some(&wgsl), None)
+                self.pipelines((&vs, "main"), (&fs, "main"), Some(&wgsl), None, &grid)
             }
         }
     }
 
     /// Builds the pipelines for a WGSL module written by hand to the host interface
-    /// (`vs_main`, `fs_main` and, where present, `fs_steps`); `path` names it in errors.
+    /// (`vs_main`, `fs_main` and, where present, `fs_steps`), with an empty grid at binding
+    /// 2; `path` names it in errors.
     pub fn prepare_wgsl(&self, source: &str, path: &str) -> Result<Prepared<'_>, RenderError> {
+        self.prepare_wgsl_with_grid(source, path, &[])
+    }
+
+    /// [`Gpu::prepare_wgsl`] with `grid` (a program's `sdfc_codegen::grid_data`) bound at
+    /// binding 2, for a hand-written module that walks that program's baked grids.
+    pub fn prepare_wgsl_with_grid(
+        &self,
+        source: &str,
+        path: &str,
+        grid: &[u32],
+    ) -> Result<Prepared<'_>, RenderError> {
         let module = sdfc_codegen::validate::wgsl_at(source, path)
             .map_err(|e| RenderError::Interface(e.details))?;
         let has = |name: &str, stage: wgpu::naga::ShaderStage| {
@@ -165,6 +184,7 @@ impl Gpu {
             (&m, "fs_main"),
             steps.then_some(&m),
             kernel,
+            grid,
         )
     }
 
@@ -177,14 +197,17 @@ impl Gpu {
         }
     }
 
-    /// The colour pipeline and, where `steps` has an `fs_steps` entry, the step pipeline.
+    /// The colour pipeline and, where `steps` has an `fs_steps` entry, the step pipeline,
+    /// with `grid` bound at binding 2.
     fn pipelines(
         &self,
         vertex: Entry<'_>,
         fragment: Entry<'_>,
         steps: Option<&wgpu::ShaderModule>,
         kernel: Option<Kernel>,
+        grid: &[u32],
     ) -> Result<Prepared<'_>, RenderError> {
+        let uniforms = self.interface.bindings(grid)?;
         let color = self.interface.pipeline(vertex, fragment, COLOR)?;
         let steps = steps
             .map(|m| {
@@ -198,7 +221,7 @@ impl Gpu {
             kernel,
             steps,
             shadows: false,
-            uniforms: self.interface.uniforms(),
+            uniforms,
         })
     }
 }

@@ -1,8 +1,11 @@
 //! The host interface on the GPU: one uniform buffer at group 0, binding 0, seen by both
-//! stages, and render pipelines that draw a module's full-screen triangle through it
+//! stages, the baked grids' read-only storage buffer at binding 2, seen by the fragment
+//! stage, and render pipelines that draw a module's full-screen triangle through them
 //! (docs/host-interface.md).
 
 use std::borrow::Cow;
+
+use wgpu::util::DeviceExt;
 
 use crate::RenderError;
 use crate::uniforms::Uniforms;
@@ -13,13 +16,57 @@ pub struct Interface {
     device: wgpu::Device,
     bind_layout: wgpu::BindGroupLayout,
     layout: wgpu::PipelineLayout,
+    /// Whether the layout has the grid binding (the device has fragment storage buffers).
+    grids: bool,
 }
 
-/// A uniform buffer and the bind group that binds it.
+/// A uniform buffer, the grid buffer, and the bind group that binds them.
 #[derive(Debug)]
 pub struct UniformBlock {
     buffer: wgpu::Buffer,
+    /// The baked grids' words at binding 2; `None` where the layout has no binding 2.
+    grid: Option<wgpu::Buffer>,
     bind: wgpu::BindGroup,
+}
+
+/// The binding of the baked grids' words in group 0 (docs/host-interface.md).
+pub const GRID_BINDING: u32 = 2;
+
+/// Bytes of the zeroed grid buffer bound when a program has no grids: a storage binding
+/// must not be empty.
+const EMPTY_GRID_BYTES: u64 = 16;
+
+/// The layout entry of the grid buffer, read-only storage seen by `visibility`.
+pub(crate) fn grid_entry(visibility: wgpu::ShaderStages) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding: GRID_BINDING,
+        visibility,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Storage { read_only: true },
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+/// Whether `words` grid words can be bound on a device with `limits` (which has fragment
+/// storage buffers when `grids`): the typed error says why not.
+pub fn check_grid(words: usize, grids: bool, limits: &wgpu::Limits) -> Result<(), RenderError> {
+    if words == 0 {
+        return Ok(());
+    }
+    if !grids {
+        return Err(RenderError::NoGridBinding);
+    }
+    let bytes = words as u64 * 4;
+    let limit = limits
+        .max_storage_buffer_binding_size
+        .min(limits.max_buffer_size);
+    if bytes > limit {
+        return Err(RenderError::GridTooLarge { bytes, limit });
+    }
+    Ok(())
 }
 
 /// One shader module and the name of an entry point in it.
@@ -28,18 +75,28 @@ pub type Entry<'a> = (&'a wgpu::ShaderModule, &'a str);
 impl Interface {
     /// The host interface's layout on `device`.
     pub fn new(device: &wgpu::Device) -> Interface {
+        let uniforms = wgpu::BindGroupLayoutEntry {
+            binding: 0,
+            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        };
+        // Downlevel WebGL-class devices have no storage buffers at all: their layout keeps
+        // binding 0 alone, and programs without grids still draw there.
+        let grids = device.limits().max_storage_buffers_per_shader_stage > 0;
+        let with_grid = [uniforms, grid_entry(wgpu::ShaderStages::FRAGMENT)];
+        let entries = if grids {
+            &with_grid[..]
+        } else {
+            &with_grid[..1]
+        };
         let bind_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("sdfc uniforms"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
+            entries,
         });
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("sdfc"),
@@ -50,6 +107,7 @@ impl Interface {
             device: device.clone(),
             bind_layout,
             layout,
+            grids,
         }
     }
 
@@ -58,23 +116,81 @@ impl Interface {
         &self.device
     }
 
-    /// A fresh uniform buffer, bound for this layout.
+    /// Whether the layout has binding 2, the baked grids' storage buffer.
+    pub fn has_grid_binding(&self) -> bool {
+        self.grids
+    }
+
+    /// A fresh uniform buffer and an empty grid, bound for this layout: the bindings of a
+    /// program without baked grids.
     pub fn uniforms(&self) -> UniformBlock {
+        self.block(&[])
+    }
+
+    /// A fresh uniform buffer and a grid buffer holding `grid` (the words of
+    /// `sdfc_codegen::grid_data`), bound for this layout; an error where the device cannot
+    /// bind that many words, or none at all.
+    pub fn bindings(&self, grid: &[u32]) -> Result<UniformBlock, RenderError> {
+        check_grid(grid.len(), self.grids, &self.device.limits())?;
+        // Past the limits, a device can still run out of memory: that is an error too, not
+        // wgpu's panicking default handler.
+        let validation = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let memory = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+        let block = self.block(grid);
+        let out_of_memory = pollster::block_on(memory.pop());
+        let invalid = pollster::block_on(validation.pop());
+        match out_of_memory.or(invalid) {
+            Some(e) => Err(RenderError::Gpu(format!(
+                "the baked grids' buffer ({} bytes): {e}",
+                grid.len() * 4
+            ))),
+            None => Ok(block),
+        }
+    }
+
+    /// The buffers and bind group for `grid`, already known to fit.
+    fn block(&self, grid: &[u32]) -> UniformBlock {
         let buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("sdfc uniforms"),
             size: std::mem::size_of::<Uniforms>() as u64,
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
+        let grid = self.grids.then(|| {
+            let usage = wgpu::BufferUsages::STORAGE;
+            if grid.is_empty() {
+                // New buffers are zeroed: an empty program reads zeros if it reads at all.
+                self.device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some("sdfc grid (empty)"),
+                    size: EMPTY_GRID_BYTES,
+                    usage,
+                    mapped_at_creation: false,
+                })
+            } else {
+                self.device
+                    .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                        label: Some("sdfc grid"),
+                        contents: bytemuck::cast_slice(grid),
+                        usage,
+                    })
+            }
+        });
+        let mut entries = vec![wgpu::BindGroupEntry {
+            binding: 0,
+            resource: buffer.as_entire_binding(),
+        }];
+        if let Some(g) = &grid {
+            entries.push(wgpu::BindGroupEntry {
+                binding: GRID_BINDING,
+                resource: g.as_entire_binding(),
+            });
+        }
         let bind = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("sdfc uniforms"),
             layout: &self.bind_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: buffer.as_entire_binding(),
-            }],
+            entries: &entries,
         });
-        UniformBlock { buffer, bind }
+        UniformBlock { buffer, grid, bind }
     }
 
     /// A shader module; wgpu's complaints come back as an error naming `label` instead of
@@ -172,8 +288,64 @@ impl UniformBlock {
         &self.buffer
     }
 
+    /// The baked grids' storage buffer (16 zero bytes for a program without grids), for
+    /// other layouts that bind it; `None` where the device has no fragment storage buffers.
+    pub fn grid_buffer(&self) -> Option<&wgpu::Buffer> {
+        self.grid.as_ref()
+    }
+
     /// The bind group for group 0.
     pub fn bind_group(&self) -> &wgpu::BindGroup {
         &self.bind
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::check_grid;
+    use crate::RenderError;
+
+    #[test]
+    fn words_past_the_binding_limit_are_a_typed_error_naming_both_sizes() {
+        let limits = wgpu::Limits {
+            max_storage_buffer_binding_size: 64,
+            ..wgpu::Limits::downlevel_defaults()
+        };
+        assert!(check_grid(16, true, &limits).is_ok());
+        let e = check_grid(17, true, &limits).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                RenderError::GridTooLarge {
+                    bytes: 68,
+                    limit: 64
+                }
+            ),
+            "{e:?}"
+        );
+        let text = e.to_string();
+        assert!(
+            text.contains("68 bytes") && text.contains("64 bytes"),
+            "{text}"
+        );
+        // The buffer's own size limit counts too.
+        let small_buffers = wgpu::Limits {
+            max_buffer_size: 32,
+            ..wgpu::Limits::downlevel_defaults()
+        };
+        assert!(matches!(
+            check_grid(9, true, &small_buffers),
+            Err(RenderError::GridTooLarge { limit: 32, .. })
+        ));
+    }
+
+    #[test]
+    fn a_device_without_fragment_storage_buffers_binds_only_empty_grids() {
+        let limits = wgpu::Limits::downlevel_webgl2_defaults();
+        assert!(check_grid(0, false, &limits).is_ok());
+        assert!(matches!(
+            check_grid(1, false, &limits),
+            Err(RenderError::NoGridBinding)
+        ));
     }
 }
