@@ -50,6 +50,7 @@ pub fn run(path: &str, width: u32, height: u32, compile: Compiler) -> Result<(),
         factory_rx,
         event_loop.create_proxy(),
         Some(initial.source.clone()),
+        initial.grid.clone(),
     )?;
     let mut app = App::new(
         path,
@@ -204,12 +205,18 @@ impl App {
                 .create_window(attributes)
                 .map_err(|e| PreviewError::Window(format!("cannot create the window: {e}")))?,
         );
-        let gfx = Gfx::new(event_loop, window)?;
+        let mut gfx = Gfx::new(event_loop, window)?;
         log::line(|| format!("drawing on {}", gfx.adapter()));
         let factory = gfx.factory();
         let pipeline = factory
             .build(&initial.wgsl, factory.format())
             .map_err(|e| PreviewError::Gpu(format!("the GPU rejected the shader: {e}")))?;
+        if !initial.grid.is_empty() {
+            let block = factory.bindings(&initial.grid).map_err(|e| {
+                PreviewError::Gpu(format!("cannot bind the scene's baked grids: {e}"))
+            })?;
+            gfx.rebind(block);
+        }
         if let Some(tx) = self.factory_tx.take() {
             // The worker may already be gone only if its thread failed; then there is no hot
             // reload, but the window still works.
@@ -380,8 +387,11 @@ impl App {
                 if self.stale.take().is_some() {
                     eprintln!("ok: {} compiles again", self.path);
                 }
-                // The old pipeline is dropped here; wgpu keeps it alive until the GPU is done
-                // with the frames that use it.
+                // The old pipeline and bindings are dropped here; wgpu keeps them alive until
+                // the GPU is done with the frames that use them.
+                if let (Some(block), Some(gfx)) = (ready.bindings, self.gfx.as_mut()) {
+                    gfx.rebind(block);
+                }
                 self.live = Some(Live::new(ready.compiled, ready.pipeline));
                 self.pending = Some(Pending {
                     number: reload.number,

@@ -38,6 +38,40 @@ impl Factory {
     ) -> Result<wgpu::RenderPipeline, String> {
         self.interface.wgsl(wgsl, format).map_err(|e| e.to_string())
     }
+
+    /// A uniform block whose binding 2 holds `grid`, the baked grids' words of the scene
+    /// the pipelines draw; wgpu's complaints and the device's limits come back as text.
+    pub fn bindings(&self, grid: &[u32]) -> Result<UniformBlock, String> {
+        self.interface.bindings(grid).map_err(|e| e.to_string())
+    }
+}
+
+impl Factory {
+    /// A factory on a headless device (lavapipe in CI), for tests of the reload worker;
+    /// `None`, saying why, only where `SDFC_ALLOW_NO_GPU=1` lets a test skip.
+    #[cfg(test)]
+    pub(crate) fn headless() -> Option<Factory> {
+        let opened = adapter::first_backend(|backends| {
+            let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
+                backends,
+                ..wgpu::InstanceDescriptor::new_without_display_handle()
+            });
+            Core::open(&instance, None)
+        });
+        match opened {
+            Ok(core) => Some(Factory {
+                interface: Interface::new(&core.device),
+                format: wgpu::TextureFormat::Rgba8Unorm,
+            }),
+            Err(e) => {
+                let allowed = std::env::var("SDFC_ALLOW_NO_GPU").is_ok_and(|v| v == "1")
+                    && std::env::var_os("CI").is_none();
+                assert!(allowed, "{e}: the test needs a GPU adapter (lavapipe)");
+                eprintln!("skipping: {e}");
+                None
+            }
+        }
+    }
 }
 
 /// What happened to one frame.
@@ -138,6 +172,12 @@ impl Gfx {
             config,
             configured: true,
         })
+    }
+
+    /// Draws from now on with `block` (made by this window's [`Factory::bindings`]), the
+    /// bindings of a scene whose grid words differ from the last one's.
+    pub fn rebind(&mut self, block: UniformBlock) {
+        self.uniforms = block;
     }
 
     /// The window drawn into.

@@ -17,6 +17,8 @@ use notify::event::{AccessKind, AccessMode};
 use notify::{Event, EventKind, RecommendedWatcher, RecursiveMode, Watcher};
 use winit::event_loop::EventLoopProxy;
 
+use sdfc_render::gpu::UniformBlock;
+
 use crate::gfx::Factory;
 use crate::scene::{Compiled, Compiler, Failure};
 use crate::{PreviewError, log};
@@ -56,6 +58,9 @@ pub struct Ready {
     pub compiled: Compiled,
     /// Its pipeline for the window's surface format.
     pub pipeline: wgpu::RenderPipeline,
+    /// New bindings holding its grid words, where they differ from the scene's on screen;
+    /// `None` keeps the window's.
+    pub bindings: Option<UniformBlock>,
 }
 
 /// The moments of one reload, for the latency log.
@@ -151,7 +156,8 @@ pub fn next_batch(
 /// Runs the reload worker on its own thread: waits for the window's pipeline factory, then
 /// recompiles `path` with `compile` after each batch of events and sends the result through
 /// `proxy`. `last_source` is the text already on screen, so a save that changed nothing is
-/// skipped.
+/// skipped, and `grid` the grid words bound there, so new bindings are made only for new
+/// words.
 pub fn spawn(
     path: String,
     compile: Compiler,
@@ -159,6 +165,7 @@ pub fn spawn(
     factory: Receiver<Factory>,
     proxy: EventLoopProxy<Message>,
     last_source: Option<String>,
+    grid: Vec<u32>,
 ) -> Result<(), PreviewError> {
     let (_, name) = split(Path::new(&path))?;
     std::thread::Builder::new()
@@ -172,6 +179,7 @@ pub fn spawn(
                 compile,
                 factory,
                 last_source,
+                grid,
                 number: 0,
             };
             while let Some(event) = next_batch(&events, &name, QUIET, MAX_WAIT) {
@@ -194,6 +202,8 @@ struct Worker {
     compile: Compiler,
     factory: Factory,
     last_source: Option<String>,
+    /// The grid words of the scene on screen: every good reload replaces it there.
+    grid: Vec<u32>,
     number: u64,
 }
 
@@ -219,10 +229,25 @@ impl Worker {
         self.number += 1;
         let outcome = compiled.and_then(|compiled| {
             let built = catch_unwind(AssertUnwindSafe(|| {
-                self.factory.build(&compiled.wgsl, self.factory.format())
+                let pipeline = self.factory.build(&compiled.wgsl, self.factory.format())?;
+                // The pipeline and its bindings go on screen together or not at all: a
+                // broken save keeps the last good pair.
+                let bindings = (compiled.grid != self.grid)
+                    .then(|| self.factory.bindings(&compiled.grid))
+                    .transpose()?;
+                Ok::<_, String>((pipeline, bindings))
             }));
             match built {
-                Ok(Ok(pipeline)) => Ok(Ready { compiled, pipeline }),
+                Ok(Ok((pipeline, bindings))) => {
+                    if bindings.is_some() {
+                        self.grid = compiled.grid.clone();
+                    }
+                    Ok(Ready {
+                        compiled,
+                        pipeline,
+                        bindings,
+                    })
+                }
                 Ok(Err(reason)) => Err(Failure {
                     report: format!(
                         "error: {}: the GPU rejected the shader: {reason}\n",
@@ -265,6 +290,83 @@ mod tests {
 
     fn ev(kind: EventKind, path: &str) -> Event {
         Event::new(kind).add_path(PathBuf::from(path))
+    }
+
+    /// A host-interface module that reads binding 2, so its pipeline needs the grid layout.
+    const READS_GRID: &str = "
+@group(0) @binding(2) var<storage, read> grid_data: array<u32>;
+@vertex fn vs_main(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
+    return vec4<f32>(f32(i), 0.0, 0.0, 1.0);
+}
+@fragment fn fs_main() -> @location(0) vec4<f32> {
+    return unpack4x8unorm(grid_data[0]);
+}
+";
+
+    #[test]
+    fn new_grid_words_come_with_new_bindings_and_a_broken_save_keeps_the_last_good_ones() {
+        let Some(factory) = Factory::headless() else {
+            return;
+        };
+        // Each save is a different text; `None` words are a broken file.
+        let saves: Vec<Option<Vec<u32>>> = vec![
+            Some(vec![1, 2]),
+            Some(vec![3, 4, 5]),
+            None,
+            Some(vec![3, 4, 5]),
+            Some(vec![]),
+        ];
+        let camera = sdfc_ir::Camera {
+            position: [0.0, 0.0, 3.0],
+            target: [0.0; 3],
+            fov_y: 1.0,
+        };
+        let calls = std::sync::Arc::new(std::sync::atomic::AtomicUsize::new(0));
+        let counter = calls.clone();
+        let compile: Compiler = std::sync::Arc::new(move |_: &str| {
+            let n = counter.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+            let source = format!("save {n}");
+            match saves[n].clone() {
+                Some(grid) => Ok(Compiled {
+                    name: "grid".into(),
+                    wgsl: READS_GRID.into(),
+                    grid,
+                    presets: crate::scene::Presets::new(camera, |_| None),
+                    source,
+                }),
+                None => Err(Failure {
+                    report: "error: broken\n".into(),
+                    summary: "broken".into(),
+                    source: Some(source),
+                }),
+            }
+        });
+        let mut worker = Worker {
+            path: "grid.ron".into(),
+            compile,
+            factory,
+            last_source: None,
+            grid: vec![1, 2],
+            number: 0,
+        };
+        let mut bound = || {
+            let reload = worker.reload(Instant::now()).expect("a new text");
+            reload.outcome.map(|ready| {
+                ready.bindings.map(|b| {
+                    b.grid_buffer()
+                        .expect("lavapipe has storage buffers")
+                        .size()
+                })
+            })
+        };
+        // The words on screen already: the window's bindings stay.
+        assert_eq!(bound().unwrap(), None);
+        assert_eq!(bound().unwrap(), Some(12));
+        assert!(bound().is_err());
+        // The broken save changed nothing on screen, so the same words need nothing new.
+        assert_eq!(bound().unwrap(), None);
+        // No grid any more: the empty grid's zeroed buffer.
+        assert_eq!(bound().unwrap(), Some(16));
     }
 
     #[test]

@@ -45,6 +45,8 @@ pub struct Compiled {
     pub name: String,
     /// The validated WGSL module with `vs_main` and `fs_main`.
     pub wgsl: String,
+    /// The words it reads at binding 2 (`sdfc_codegen::grid_data`); empty without grids.
+    pub grid: Vec<u32>,
     /// Its cameras.
     pub presets: Presets,
     /// The file's text, to skip rebuilding when a save changed nothing.

@@ -1,7 +1,8 @@
 //! Drawing sdfc's generated WGSL with a wgpu device of your own, headless: the host interface
-//! is a full-screen triangle (`vs_main`, three vertices, no buffers), `fs_main`, and one
-//! uniform buffer at group 0, binding 0 whose layout is [`sdfc::Uniforms`]. The device is
-//! yours; the pipeline, the pass and the readback come from [`sdfc::host`].
+//! is a full-screen triangle (`vs_main`, three vertices, no buffers), `fs_main`, one uniform
+//! buffer at group 0, binding 0 whose layout is [`sdfc::Uniforms`], and, for a scene compiled
+//! with baked grids, their words in a storage buffer at binding 2. The device is yours; the
+//! pipeline, the bindings, the pass and the readback come from [`sdfc::host`].
 //!
 //! `cargo run -p sdfc --example embed_wgpu` writes nothing; it prints the picture's mean colour
 //! and how far it is from sdfc's own CPU renderer. Without a GPU (or lavapipe) it says so and
@@ -46,11 +47,12 @@ pub fn run() -> Result<bool, Box<dyn std::error::Error>> {
     };
     let (device, queue) = pollster::block_on(adapter.request_device(&Default::default()))?;
 
-    // The host interface on this device: one uniform buffer at group 0, binding 0, and a
-    // pipeline of the module's `vs_main` and `fs_main`.
+    // The host interface on this device: one uniform buffer at group 0, binding 0, the baked
+    // grids' words at binding 2 (none for this scene, which is too small to get a grid), and
+    // a pipeline of the module's `vs_main` and `fs_main`.
     let interface = host::Interface::new(&device);
     let pipeline = interface.wgsl(&wgsl, wgpu::TextureFormat::Rgba8Unorm)?;
-    let block = interface.uniforms();
+    let block = interface.bindings(&compiled.grid_data())?;
     block.write(&queue, &uniforms);
 
     // One frame: the full-screen triangle (3 vertices, no buffers), copied out and read back.

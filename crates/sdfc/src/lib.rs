@@ -296,6 +296,14 @@ impl Compiled {
             .map_err(|e| Error::Shader(e.to_string()))
     }
 
+    /// The words of the storage buffer that its WGSL and GLSL 4.50 shaders read at group 0,
+    /// binding 2 (docs/host-interface.md, "Baked grids"); empty when it has no baked grids
+    /// (`grid` is not in its [`Accel`], or no union was large enough), and then the shaders
+    /// declare no binding 2.
+    pub fn grid_data(&self) -> Vec<u32> {
+        sdfc_codegen::grid_data(&self.program)
+    }
+
     /// The scene's display name.
     pub fn name(&self) -> &str {
         &self.program.name

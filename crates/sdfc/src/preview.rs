@@ -29,6 +29,7 @@ fn compile(path: &str, accel: Accel) -> Result<Compiled, scene::Failure> {
     Ok(Compiled {
         name: compiled.name().to_string(),
         wgsl,
+        grid: compiled.grid_data(),
         presets: Presets::new(compiled.default_camera(), |name| compiled.camera(name)),
         source,
     })
