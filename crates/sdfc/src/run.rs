@@ -31,6 +31,46 @@ fn shaders_walk_flat(program: &sdfc_ir::Program) {
     }
 }
 
+/// Where `sdfc compile -o OUT` writes the baked grids' words: `OUT.grid`.
+fn grid_path(output: &str) -> String {
+    format!("{output}.grid")
+}
+
+/// Writes the baked grids' words (raw little-endian `u32`s, docs/host-interface.md) next to
+/// a WGSL or GLSL 4.50 fragment shader written to `output`, since those shaders read them at
+/// binding 2; for standard output, says on stderr how to get them. The other targets (and
+/// the vertex stage) evaluate the union flat and read no words.
+fn write_grid(
+    compiled: &sdfc::Compiled,
+    options: &sdfc::Options,
+    output: Option<&str>,
+) -> Result<(), Failure> {
+    let reads_grid = options.stage == sdfc::Stage::Fragment
+        && matches!(options.target, sdfc::Target::Wgsl | sdfc::Target::Glsl450);
+    if !reads_grid {
+        return Ok(());
+    }
+    let words = compiled.grid_data();
+    if words.is_empty() {
+        return Ok(());
+    }
+    match output {
+        Some(path) if !output::is_stdout(output) => {
+            let bytes: Vec<u8> = words.iter().flat_map(|w| w.to_le_bytes()).collect();
+            output::write_bytes(Some(&grid_path(path)), &bytes)
+        }
+        _ => {
+            eprintln!(
+                "sdfc: note: the shader reads the baked grids' data ({} words) from a storage \
+                 buffer at binding 2, which was not written: `-o OUT` writes it to `OUT.grid` \
+                 (docs/host-interface.md, \"Baked grids\")",
+                words.len()
+            );
+            Ok(())
+        }
+    }
+}
+
 /// Loads and lowers a scene file with the accelerations `accel`.
 pub fn compile_with(path: &str, accel: sdfc_ir::Accel) -> Result<sdfc_ir::Program, Failure> {
     Ok(sdfc::Scene::load(path)?.compile(accel)?.into_program())
@@ -94,7 +134,11 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             let text = compiled.shader(options.target, options.stage)?;
             match check {
                 Some(expected) => crate::snapshot::check_one(&expected, &text, &file, options.target),
-                None => output::write(output.as_deref(), &text),
+                None => {
+                    // The words first: a shader on disk is never newer than its grid data.
+                    write_grid(&compiled, &options, output.as_deref())?;
+                    output::write(output.as_deref(), &text)
+                }
             }
         }
         Command::Snapshot {

@@ -202,6 +202,71 @@ fn compile_writes_stdout_or_a_file_and_is_deterministic() {
 }
 
 #[test]
+fn compile_writes_the_baked_grids_words_next_to_wgsl_and_glsl450_shaders() {
+    let dir = scratch_dir("grid");
+    let scene = "scenes/bench/spheres_100.ron";
+    let expected = sdfc::Scene::load(format!("{REPO}/{scene}"))
+        .unwrap()
+        .compile("grid".parse().unwrap())
+        .unwrap()
+        .grid_data();
+    // A header of 8 words, cell offsets, lists and 16-word records: hundreds of words.
+    assert!(expected.len() > 100, "{} words", expected.len());
+    let compile = |extra: &[&str]| {
+        let mut args = vec!["compile", scene];
+        args.extend_from_slice(extra);
+        let out = sdfc(&args, None);
+        let err = String::from_utf8_lossy(&out.stderr).into_owned();
+        assert_eq!(out.status.code(), Some(0), "{args:?}: {err}");
+        (out.stdout, err)
+    };
+    for target in ["wgsl", "glsl450"] {
+        let shader = format!("{dir}/spheres.{target}");
+        compile(&["--target", target, "--accel", "grid", "-o", &shader]);
+        let bytes = std::fs::read(format!("{shader}.grid")).expect("the .grid file");
+        let words: Vec<u32> = bytes
+            .chunks_exact(4)
+            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+            .collect();
+        assert_eq!(bytes.len(), 4 * words.len());
+        assert_eq!(words, expected, "{target}: the words are not grid_data's");
+        let (stdout, _) = compile(&["--target", target, "--accel", "grid"]);
+        assert_eq!(std::fs::read(&shader).unwrap(), stdout);
+    }
+    // On standard output there is nowhere to put them: stderr says so and how to get them.
+    let (stdout, err) = compile(&["--target", "wgsl", "--accel", "grid", "-o", "-"]);
+    assert!(String::from_utf8_lossy(&stdout).contains("fn fs_main"));
+    assert!(
+        err.contains("binding 2") && err.contains("`-o OUT` writes it to `OUT.grid`"),
+        "{err}"
+    );
+    assert!(!std::path::Path::new("-.grid").exists());
+    // No grid, another target or the vertex stage: no words to bind, no file, no note.
+    for (name, extra) in [
+        ("flat.wgsl", vec!["--target", "wgsl", "--accel", "clip"]),
+        ("gl.glsl", vec!["--target", "glsl330", "--accel", "grid"]),
+        ("toy.glsl", vec!["--target", "shadertoy", "--accel", "grid"]),
+        (
+            "vs.glsl",
+            vec![
+                "--target", "glsl450", "--accel", "grid", "--stage", "vertex",
+            ],
+        ),
+    ] {
+        let shader = format!("{dir}/{name}");
+        let mut args = extra.clone();
+        args.extend_from_slice(&["-o", &shader]);
+        let (_, err) = compile(&args);
+        assert!(std::path::Path::new(&shader).exists(), "{extra:?}");
+        assert!(
+            !std::path::Path::new(&format!("{shader}.grid")).exists(),
+            "{extra:?} wrote grid data"
+        );
+        assert!(!err.contains("binding 2"), "{extra:?}: {err}");
+    }
+}
+
+#[test]
 fn vertex_stage_is_a_full_screen_triangle() {
     let out = sdfc(
         &[
