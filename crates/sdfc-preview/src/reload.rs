@@ -234,7 +234,8 @@ impl Worker {
                 // broken save keeps the last good pair.
                 let bindings = (compiled.grid != self.grid)
                     .then(|| self.factory.bindings(&compiled.grid))
-                    .transpose()?;
+                    .transpose()
+                    .map_err(|e| format!("cannot bind its baked grids: {e}"))?;
                 Ok::<_, String>((pipeline, bindings))
             }));
             match built {
