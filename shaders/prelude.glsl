@@ -644,57 +644,63 @@ float grid_word(int i) {
 }
 
 // @item grid_instance
-/// The exact distance at p of the baked instance whose record starts at word r: q = R p + t
-/// in its frame, then a ball (kind 0, its radius first) or an exact box of half sizes h.
-float grid_instance(int r, vec3 p) {
-    vec3 q = vec3(
-        dot(vec3(grid_word(r), grid_word(r + 1), grid_word(r + 2)), p) + grid_word(r + 3),
-        dot(vec3(grid_word(r + 4), grid_word(r + 5), grid_word(r + 6)), p) + grid_word(r + 7),
-        dot(vec3(grid_word(r + 8), grid_word(r + 9), grid_word(r + 10)), p) + grid_word(r + 11)
-    );
-    vec3 h = vec3(grid_word(r + 12), grid_word(r + 13), grid_word(r + 14));
-    if ((grid_data[r + 15] & 255u) == 0u) {
-        return length(q) - h.x;
+/// The exact distance at p of baked instance `item`, whose record follows word r. kinds is
+/// its grid's constant record form: 0 where all are balls (5 words: centre, radius, material
+/// code), 1 otherwise (17 words: three rows of the rigid map into its frame, half sizes,
+/// rounding, material code; a ball is a box of no size rounded by its radius). One form per
+/// grid keeps the walk free of a branch on each instance's kind.
+float grid_instance(int r, uint item, vec3 p, int kinds) {
+    if (kinds == 0) {
+        int w = r + 5 * int(item);
+        vec3 c = vec3(grid_word(w), grid_word(w + 1), grid_word(w + 2));
+        return length(p - c) - grid_word(w + 3);
     }
-    return sd_box(q, h);
+    int w = r + 17 * int(item);
+    vec3 q = vec3(
+        dot(vec3(grid_word(w), grid_word(w + 1), grid_word(w + 2)), p) + grid_word(w + 3),
+        dot(vec3(grid_word(w + 4), grid_word(w + 5), grid_word(w + 6)), p) + grid_word(w + 7),
+        dot(vec3(grid_word(w + 8), grid_word(w + 9), grid_word(w + 10)), p) + grid_word(w + 11)
+    );
+    vec3 h = vec3(grid_word(w + 12), grid_word(w + 13), grid_word(w + 14));
+    return sd_box(q, h) - grid_word(w + 15);
 }
 
 // @item grid_nearest
-/// Baked grid g's field at p (its block starts at word g): the nearest instance listed in
-/// the cell of q, p's nearest point of the grid, carried out by sqrt(d^2 + |p - q|^2) beyond
-/// the grid, so it never exceeds the flat union's distance. y is that instance's material
-/// code (its material plus 1, or 0 where it takes its union's).
-vec2 grid_nearest(vec3 p, int g) {
-    vec3 lo = vec3(grid_word(g), grid_word(g + 1), grid_word(g + 2));
-    float cell = grid_word(g + 3);
-    ivec3 res = ivec3(int(grid_data[g + 4]), int(grid_data[g + 5]), int(grid_data[g + 6]));
-    vec3 q = clamp(p, lo, lo + vec3(res) * cell);
-    ivec3 c = clamp(ivec3(floor((q - lo) / cell)), ivec3(0), res - ivec3(1));
-    int k = g + 8 + c.x + res.x * (c.y + res.y * c.z);
-    int items = g + 9 + res.x * res.y * res.z;
-    int records = g + int(grid_data[g + 7]);
+/// Baked grid g's field at p (its block starts at word g; lo, cell, res, records and kinds
+/// are its constants): the nearest instance listed in the
+/// cell of q, p's nearest point of the grid, carried out by sqrt(d^2 + |p - q|^2) beyond the
+/// grid, so it never exceeds the flat union's distance. y is that instance's material code
+/// (its material plus 1, or 0 where it takes its union's), the last word of its record.
+vec2 grid_nearest(vec3 p, int g, vec3 lo, float cell, vec3 res, int records, int kinds) {
+    ivec3 n = ivec3(res);
+    vec3 q = clamp(p, lo, lo + res * cell);
+    ivec3 c = clamp(ivec3(floor((q - lo) / cell)), ivec3(0), n - ivec3(1));
+    int k = g + 8 + c.x + n.x * (c.y + n.y * c.z);
+    int items = g + 9 + n.x * n.y * n.z;
+    int r = g + records;
     int end = int(grid_data[k + 1]);
     float best = 3.0e38;
-    uint code = 0u;
+    uint nearest = 0u;
     for (int i = int(grid_data[k]); i < end; i = i + 1) {
-        int r = records + 16 * int(grid_data[items + i]);
-        float d = grid_instance(r, q);
+        uint item = grid_data[items + i];
+        float d = grid_instance(r, item, q, kinds);
         if (d < best) {
             best = d;
-            code = grid_data[r + 15] >> 8u;
+            nearest = item;
         }
     }
     float e = length(p - q);
     if (e > 0.0) {
         best = sqrt(best * best + e * e);
     }
+    uint code = grid_data[r + (kinds == 0 ? 5 * int(nearest) + 4 : 17 * int(nearest) + 16)];
     return vec2(best, float(code));
 }
 
 // @item grid_distance
 /// Baked grid g's field at p: grid_nearest's distance alone.
-float grid_distance(vec3 p, int g) {
-    return grid_nearest(p, g).x;
+float grid_distance(vec3 p, int g, vec3 lo, float cell, vec3 res, int records, int kinds) {
+    return grid_nearest(p, g, lo, cell, res, records, kinds).x;
 }
 
 // @item sample_union

@@ -642,57 +642,63 @@ fn grid_word(i: i32) -> f32 {
 }
 
 // @item grid_instance
-/// The exact distance at p of the baked instance whose record starts at word r: q = R p + t
-/// in its frame, then a ball (kind 0, its radius first) or an exact box of half sizes h.
-fn grid_instance(r: i32, p: vec3<f32>) -> f32 {
-    let q = vec3<f32>(
-        dot(vec3<f32>(grid_word(r), grid_word(r + 1), grid_word(r + 2)), p) + grid_word(r + 3),
-        dot(vec3<f32>(grid_word(r + 4), grid_word(r + 5), grid_word(r + 6)), p) + grid_word(r + 7),
-        dot(vec3<f32>(grid_word(r + 8), grid_word(r + 9), grid_word(r + 10)), p) + grid_word(r + 11)
-    );
-    let h = vec3<f32>(grid_word(r + 12), grid_word(r + 13), grid_word(r + 14));
-    if ((grid_data[r + 15] & 255u) == 0u) {
-        return length(q) - h.x;
+/// The exact distance at p of baked instance `item`, whose record follows word r. kinds is
+/// its grid's constant record form: 0 where all are balls (5 words: centre, radius, material
+/// code), 1 otherwise (17 words: three rows of the rigid map into its frame, half sizes,
+/// rounding, material code; a ball is a box of no size rounded by its radius). One form per
+/// grid keeps the walk free of a branch on each instance's kind.
+fn grid_instance(r: i32, item: u32, p: vec3<f32>, kinds: i32) -> f32 {
+    if (kinds == 0) {
+        let w = r + 5 * i32(item);
+        let c = vec3<f32>(grid_word(w), grid_word(w + 1), grid_word(w + 2));
+        return length(p - c) - grid_word(w + 3);
     }
-    return sd_box(q, h);
+    let w = r + 17 * i32(item);
+    let q = vec3<f32>(
+        dot(vec3<f32>(grid_word(w), grid_word(w + 1), grid_word(w + 2)), p) + grid_word(w + 3),
+        dot(vec3<f32>(grid_word(w + 4), grid_word(w + 5), grid_word(w + 6)), p) + grid_word(w + 7),
+        dot(vec3<f32>(grid_word(w + 8), grid_word(w + 9), grid_word(w + 10)), p) + grid_word(w + 11)
+    );
+    let h = vec3<f32>(grid_word(w + 12), grid_word(w + 13), grid_word(w + 14));
+    return sd_box(q, h) - grid_word(w + 15);
 }
 
 // @item grid_nearest
-/// Baked grid g's field at p (its block starts at word g): the nearest instance listed in
-/// the cell of q, p's nearest point of the grid, carried out by sqrt(d^2 + |p - q|^2) beyond
-/// the grid, so it never exceeds the flat union's distance. y is that instance's material
-/// code (its material plus 1, or 0 where it takes its union's).
-fn grid_nearest(p: vec3<f32>, g: i32) -> vec2<f32> {
-    let lo = vec3<f32>(grid_word(g), grid_word(g + 1), grid_word(g + 2));
-    let cell = grid_word(g + 3);
-    let res = vec3<i32>(i32(grid_data[g + 4]), i32(grid_data[g + 5]), i32(grid_data[g + 6]));
-    let q = clamp(p, lo, lo + vec3<f32>(res) * cell);
-    let c = clamp(vec3<i32>(floor((q - lo) / cell)), vec3<i32>(0), res - vec3<i32>(1));
-    let k = g + 8 + c.x + res.x * (c.y + res.y * c.z);
-    let items = g + 9 + res.x * res.y * res.z;
-    let records = g + i32(grid_data[g + 7]);
+/// Baked grid g's field at p (its block starts at word g; lo, cell, res, records and kinds
+/// are its constants): the nearest instance listed in the
+/// cell of q, p's nearest point of the grid, carried out by sqrt(d^2 + |p - q|^2) beyond the
+/// grid, so it never exceeds the flat union's distance. y is that instance's material code
+/// (its material plus 1, or 0 where it takes its union's), the last word of its record.
+fn grid_nearest(p: vec3<f32>, g: i32, lo: vec3<f32>, cell: f32, res: vec3<f32>, records: i32, kinds: i32) -> vec2<f32> {
+    let n = vec3<i32>(res);
+    let q = clamp(p, lo, lo + res * cell);
+    let c = clamp(vec3<i32>(floor((q - lo) / cell)), vec3<i32>(0), n - vec3<i32>(1));
+    let k = g + 8 + c.x + n.x * (c.y + n.y * c.z);
+    let items = g + 9 + n.x * n.y * n.z;
+    let r = g + records;
     let end = i32(grid_data[k + 1]);
     var best = 3.0e38;
-    var code = 0u;
+    var nearest = 0u;
     for (var i = i32(grid_data[k]); i < end; i = i + 1) {
-        let r = records + 16 * i32(grid_data[items + i]);
-        let d = grid_instance(r, q);
+        let item = grid_data[items + i];
+        let d = grid_instance(r, item, q, kinds);
         if (d < best) {
             best = d;
-            code = grid_data[r + 15] >> 8u;
+            nearest = item;
         }
     }
     let e = length(p - q);
     if (e > 0.0) {
         best = sqrt(best * best + e * e);
     }
+    let code = grid_data[r + select(17 * i32(nearest) + 16, 5 * i32(nearest) + 4, kinds == 0)];
     return vec2<f32>(best, f32(code));
 }
 
 // @item grid_distance
 /// Baked grid g's field at p: grid_nearest's distance alone.
-fn grid_distance(p: vec3<f32>, g: i32) -> f32 {
-    return grid_nearest(p, g).x;
+fn grid_distance(p: vec3<f32>, g: i32, lo: vec3<f32>, cell: f32, res: vec3<f32>, records: i32, kinds: i32) -> f32 {
+    return grid_nearest(p, g, lo, cell, res, records, kinds).x;
 }
 
 // @item sample_union

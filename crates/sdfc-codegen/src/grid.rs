@@ -8,121 +8,57 @@
 //! - `cells + 1` offsets (cell `k`'s list is `items[offsets[k]..offsets[k + 1]]`, cells x
 //!   fastest);
 //! - the lists' items, each an instance's record number;
-//! - one record of [`RECORD`] words per instance: three rows `(r, t)` of the rigid map into
-//!   its frame (`q_i = r · p + t`), its half sizes (a sphere's radius in the first), and its
-//!   kind (bits 0–7: 0 sphere, 1 box) with its material's code above (bits 8–31: the IR
-//!   material plus 1, 0 where the instance is unpainted and takes its union's).
+//! - the records, all of one size: where every instance is a sphere, [`SPHERE`] words each
+//!   (its centre, its radius and its material code); otherwise [`BOX`] words each: three
+//!   rows `(r, t)` of the rigid map into its frame (`q_i = r · p + t`), its half sizes, its
+//!   rounding and its material code, the distance being `sd_box(q, h) - rounding` (exact: a
+//!   box is rounded by 0, a sphere of radius `r` is a box of no size rounded by `r`). The
+//!   code is the IR material plus 1, or 0 where the instance is unpainted and takes its
+//!   union's material.
+//!
+//! The shaders take the header's values from constants (`GRIDn_LO`, `GRIDn_CELL`,
+//! `GRIDn_RES`, `GRIDn_RECORDS`), which saves loads in every step on every pixel, and
+//! `GRIDn_KINDS` (0 all spheres, 1 otherwise) gives the records' form: one form per grid
+//! keeps the walk free of a branch on each instance's kind, which costs both paths on SIMD
+//! hardware.
 
-use glam::{Mat3, Vec3};
 use sdfc_ir::Program;
-use sdfc_ir::expr::ExprPool;
-use sdfc_ir::grid::Grid;
-use sdfc_ir::node::{Graph, N, Node};
+use sdfc_ir::grid::{Grid, Instance};
 
 /// Words in a grid's header.
 pub const HEADER: usize = 8;
 
-/// Words in one instance record.
-pub const RECORD: usize = 16;
+/// Words in a sphere's record.
+pub const SPHERE: usize = 5;
 
-/// What an instance is, as its record stores it.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Instance {
-    /// The rigid map into the instance's frame: `q = rotation * p + translation`.
-    pub rotation: Mat3,
-    /// Its translation.
-    pub translation: Vec3,
-    /// Half sizes (a sphere's radius in x), scaled by the instance's uniform scales.
-    pub half: Vec3,
-    /// 0 for a sphere, 1 for a box.
-    pub kind: u32,
-    /// The innermost material painting it, if any.
-    pub material: Option<u32>,
-}
+/// Words in a record of a grid that has boxes.
+pub const BOX: usize = 17;
 
-impl Instance {
-    /// The instance that node `n` (a [`sdfc_ir::grid::is_instance`] chain) stands for.
-    /// Spheres and boxes are homogeneous, `s f(q / s; h) = f(q; s h)`, so the chain's uniform
-    /// scales move into the sizes and the map stays rigid.
-    pub fn of(graph: &Graph, pool: &ExprPool, n: N) -> Instance {
-        let k = |e| {
-            pool.known(e)
-                .expect("an instance's parameters are constant")
+/// Instance `i`'s record's words, in the short form of an all-sphere grid where `spheres`.
+fn record(i: &Instance, spheres: bool) -> Vec<u32> {
+    let mut out: Vec<u32> = if spheres {
+        // |R p + t| = |p - c| for the centre c = -R^T t: a ball needs no turn.
+        let c = -(i.rotation.transpose() * i.translation);
+        [c.x, c.y, c.z, i.half.x].map(f32::to_bits).to_vec()
+    } else {
+        let r = i.rotation.transpose().to_cols_array();
+        let t = i.translation;
+        // A ball is a box of no size, rounded by its radius.
+        let (h, rounding) = if i.kind == 0 {
+            (glam::Vec3::ZERO, i.half.x)
+        } else {
+            (i.half, 0.0)
         };
-        // The point the current node sees is `a * p + b`; its distance is multiplied by `s`.
-        let (mut a, mut b, mut s) = (Mat3::IDENTITY, Vec3::ZERO, 1.0f32);
-        let mut material = None;
-        let mut n = n;
-        loop {
-            match graph.node(n) {
-                Node::Transform { m, t, child } => {
-                    let m = Mat3::from_cols_array(&m.map(k)).transpose();
-                    a = m * a;
-                    b = m * b + Vec3::from(t.map(k));
-                    n = *child;
-                }
-                Node::Scale { s: f, child } => {
-                    let f = k(*f);
-                    (a, b, s) = (a / f, b / f, s * f);
-                    n = *child;
-                }
-                Node::Paint { material: m, child } => {
-                    material = Some(*m);
-                    n = *child;
-                }
-                Node::Sphere { r } => {
-                    return Instance::new(a, b, s, Vec3::new(k(*r), 0.0, 0.0), 0, material);
-                }
-                Node::Box { h } => {
-                    return Instance::new(a, b, s, Vec3::from(h.map(k)), 1, material);
-                }
-                other => unreachable!("not an instance: {other:?}"),
-            }
-        }
-    }
-
-    fn new(a: Mat3, b: Vec3, s: f32, h: Vec3, kind: u32, material: Option<u32>) -> Instance {
-        Instance {
-            rotation: a * s,
-            translation: b * s,
-            half: h * s,
-            kind,
-            material,
-        }
-    }
-
-    /// The material code its record stores: the IR material plus 1, or 0 for none.
-    pub fn code(&self) -> u32 {
-        self.material.map_or(0, |m| m + 1)
-    }
-
-    fn record(&self) -> [u32; RECORD] {
-        let r = self.rotation.transpose().to_cols_array();
-        let t = self.translation;
-        let f = [
-            r[0],
-            r[1],
-            r[2],
-            t.x,
-            r[3],
-            r[4],
-            r[5],
-            t.y,
-            r[6],
-            r[7],
-            r[8],
-            t.z,
-            self.half.x,
-            self.half.y,
-            self.half.z,
+        let rows = [
+            r[0], r[1], r[2], t.x, r[3], r[4], r[5], t.y, r[6], r[7], r[8], t.z,
         ];
-        let mut out = [0; RECORD];
-        for (o, v) in out.iter_mut().zip(f) {
-            *o = v.to_bits();
-        }
-        out[15] = self.kind | self.code() << 8;
-        out
-    }
+        rows.iter()
+            .chain(&[h.x, h.y, h.z, rounding])
+            .map(|v| v.to_bits())
+            .collect()
+    };
+    out.push(i.code());
+    out
 }
 
 /// Where each of the program's grids starts in [`data`], in `Program::grids` order.
@@ -139,37 +75,49 @@ pub fn bases(program: &Program) -> Vec<usize> {
         .collect()
 }
 
-/// How many words grid `g` takes.
+/// How many words grid `g` takes: its header, offsets and items, then its records.
 fn words(g: &Grid) -> usize {
-    HEADER + g.offsets.len() + g.items.len() + RECORD * g.children.len()
+    records_start(g) + records(g).len()
+}
+
+/// Grid `g`'s records, one after another.
+fn records(g: &Grid) -> Vec<u32> {
+    let spheres = kinds(g) == 0;
+    g.instances
+        .iter()
+        .flat_map(|i| record(i, spheres))
+        .collect()
+}
+
+/// Where grid `g`'s records start, in words from its block's start.
+pub fn records_start(g: &Grid) -> usize {
+    HEADER + g.offsets.len() + g.items.len()
 }
 
 /// The storage buffer's words for `program`: every baked grid, one after another. Empty
 /// when the program has none (its shaders then declare no binding 2).
 pub fn data(program: &Program) -> Vec<u32> {
-    let mut out = Vec::with_capacity(program.grids.iter().map(|(_, g)| words(g)).sum());
+    let mut out = vec![];
     for (_, g) in &program.grids {
-        let records = HEADER + g.offsets.len() + g.items.len();
         out.extend(g.lo.map(f32::to_bits));
         out.push(g.cell.to_bits());
         out.extend(g.res);
-        out.push(records as u32);
+        out.push(records_start(g) as u32);
         out.extend(&g.offsets);
         out.extend(&g.items);
-        for &c in &g.children {
-            out.extend(Instance::of(&program.graph, &program.pool, c).record());
-        }
+        out.extend(records(g));
     }
     out
 }
 
+/// Grid `g`'s record form: 0 where all its instances are spheres, 1 where it has boxes.
+pub fn kinds(g: &Grid) -> u32 {
+    u32::from(g.instances.iter().any(|i| i.kind != 0))
+}
+
 /// The distinct material codes of grid `g`'s instances, in increasing order.
-pub fn codes(program: &Program, g: &Grid) -> Vec<u32> {
-    let mut codes: Vec<u32> = g
-        .children
-        .iter()
-        .map(|&c| Instance::of(&program.graph, &program.pool, c).code())
-        .collect();
+pub fn codes(g: &Grid) -> Vec<u32> {
+    let mut codes: Vec<u32> = g.instances.iter().map(Instance::code).collect();
     codes.sort_unstable();
     codes.dedup();
     codes

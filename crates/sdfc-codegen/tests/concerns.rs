@@ -503,13 +503,10 @@ fn crowd(n: usize) -> String {
 
 #[test]
 fn baked_grids() {
-    let accel = Accel {
-        grid: true,
-        ..Accel::default()
-    };
+    let accel = Accel::default();
     // The walk and the sample's material choice; the plane stays beside the grid.
-    check("grid_crowd", &crowd(70), accel);
-    let loaded = sdfc_scene::from_bytes("test.ron", crowd(70).as_bytes()).expect("it loads");
+    check("grid_crowd", &crowd(400), accel);
+    let loaded = sdfc_scene::from_bytes("test.ron", crowd(400).as_bytes()).expect("it loads");
     let program = sdfc_ir::compile_with(&loaded, accel).expect("it lowers");
     assert_eq!(program.grids.len(), 1);
     for target in Target::ALL {
@@ -517,7 +514,7 @@ fn baked_grids() {
             .unwrap_or_else(|e| panic!("{target:?}: {e}"));
         // Storage buffers: WGSL and GLSL 4.50 walk the grid, the others keep the flat union.
         assert_eq!(
-            text.contains("grid_distance(p, GRID0)"),
+            text.contains("grid_distance(p, GRID0, "),
             target.reads_grids(),
             "{target:?}"
         );

@@ -3,7 +3,7 @@
 //! layout, the records' rigid maps and folded scales, and the material codes are right.
 
 use glam::Vec3;
-use sdfc_codegen::grid::{HEADER, RECORD};
+use sdfc_codegen::grid::HEADER;
 use sdfc_ir::eval::Frame;
 use sdfc_ir::{Accel, Program};
 
@@ -51,16 +51,13 @@ fn instances(n: usize) -> Program {
         children.join(", ")
     );
     let loaded = sdfc_scene::from_bytes("instances.ron", src.as_bytes()).expect("it loads");
-    let accel = Accel {
-        grid: true,
-        ..Accel::default()
-    };
-    sdfc_ir::compile_with(&loaded, accel).expect("it lowers")
+    sdfc_ir::compile_with(&loaded, Accel::default()).expect("it lowers")
 }
 
-/// The prelude's `grid_nearest` over `words` for the grid at word `g`, in Rust: the field
-/// and the nearest instance's material code.
-fn nearest(words: &[u32], g: usize, p: Vec3) -> (f32, u32) {
+/// The prelude's `grid_nearest` over `words` for the grid at word `g` (its header read from
+/// the words, as the shaders' constants hold it), in Rust: the field and the nearest
+/// instance's material code. `spheres`: the grid's records have the all-sphere form.
+fn nearest(words: &[u32], g: usize, spheres: bool, p: Vec3) -> (f32, u32) {
     let f = |i: usize| f32::from_bits(words[i]);
     let lo = Vec3::new(f(g), f(g + 1), f(g + 2));
     let cell = f(g + 3);
@@ -73,22 +70,25 @@ fn nearest(words: &[u32], g: usize, p: Vec3) -> (f32, u32) {
     let records = g + words[g + 7] as usize;
     let (mut best, mut code) = (f32::INFINITY, 0);
     for i in words[k] as usize..words[k + 1] as usize {
-        let r = records + RECORD * words[items + i] as usize;
-        let row = |j: usize| Vec3::new(f(r + 4 * j), f(r + 4 * j + 1), f(r + 4 * j + 2));
-        let local = Vec3::new(
-            row(0).dot(q) + f(r + 3),
-            row(1).dot(q) + f(r + 7),
-            row(2).dot(q) + f(r + 11),
-        );
-        let h = Vec3::new(f(r + 12), f(r + 13), f(r + 14));
-        let d = if words[r + 15] & 255 == 0 {
-            local.length() - h.x
+        let item = words[items + i] as usize;
+        let (d, last) = if spheres {
+            let r = records + 5 * item;
+            let c = Vec3::new(f(r), f(r + 1), f(r + 2));
+            ((q - c).length() - f(r + 3), r + 4)
         } else {
-            let e = local.abs() - h;
-            e.max(Vec3::ZERO).length() + e.max_element().min(0.0)
+            let r = records + 17 * item;
+            let v = |j: usize| Vec3::new(f(r + j), f(r + j + 1), f(r + j + 2));
+            let local = Vec3::new(
+                v(0).dot(q) + f(r + 3),
+                v(4).dot(q) + f(r + 7),
+                v(8).dot(q) + f(r + 11),
+            );
+            let e = local.abs() - v(12);
+            let boxed = e.max(Vec3::ZERO).length() + e.max_element().min(0.0);
+            (boxed - f(r + 15), r + 16)
         };
         if d < best {
-            (best, code) = (d, words[r + 15] >> 8);
+            (best, code) = (d, words[last]);
         }
     }
     let e = (p - q).length();
@@ -102,7 +102,7 @@ fn nearest(words: &[u32], g: usize, p: Vec3) -> (f32, u32) {
 
 #[test]
 fn the_words_read_back_as_the_cpu_grid() {
-    let program = instances(200);
+    let program = instances(400);
     assert_eq!(program.grids.len(), 1, "one grid over the union");
     let words = sdfc_codegen::grid_data(&program);
     let frame = Frame::new(&program, 0.0);
@@ -112,7 +112,7 @@ fn the_words_read_back_as_the_cpu_grid() {
     for _ in 0..20_000 {
         // Inside the instances' cube, around it and far out.
         let p = (Vec3::new(rnd(), rnd(), rnd()) - 0.5) * 20.0 * (1.0 + 4.0 * rnd().powi(4));
-        let (d, code) = nearest(&words, 0, p);
+        let (d, code) = nearest(&words, 0, false, p);
         let cpu = frame.sample(p);
         // The plane is beside the grid: the union is the nearer of the two.
         let want = cpu.d;
@@ -146,4 +146,38 @@ fn the_words_read_back_as_the_cpu_grid() {
         codes.len() == 3 && codes.values().all(|&c| c > 100),
         "every material seen: {codes:?}"
     );
+}
+
+#[test]
+fn an_all_sphere_grid_has_the_short_records() {
+    let src = (0..120)
+        .map(|i| {
+            format!(
+                "Translate(by: ({}, {}, 0), child: Sphere(radius: 0.3))",
+                i % 11,
+                i / 11
+            )
+        })
+        .collect::<Vec<_>>()
+        .join(", ");
+    let src = format!("Scene(root: Union([{src}]))");
+    let loaded = sdfc_scene::from_bytes("balls.ron", src.as_bytes()).expect("it loads");
+    let program = sdfc_ir::compile_with(&loaded, Accel::default()).expect("it lowers");
+    let words = sdfc_codegen::grid_data(&program);
+    let (_, grid) = &program.grids[0];
+    assert_eq!(sdfc_codegen::grid::kinds(grid), 0);
+    let records = words[7] as usize;
+    assert_eq!(words.len() - records, 5 * 120, "five words a ball");
+    let frame = Frame::new(&program, 0.0);
+    let mut rnd = lcg(5);
+    for _ in 0..5000 {
+        let p = Vec3::new(rnd() * 14.0 - 2.0, rnd() * 14.0 - 2.0, rnd() * 4.0 - 2.0);
+        let (d, code) = nearest(&words, 0, true, p);
+        let want = frame.distance(p);
+        assert!(
+            (d - want).abs() <= 1e-4 * (1.0 + want.abs()),
+            "at {p}: {d} vs {want}"
+        );
+        assert_eq!(code, 0, "unpainted");
+    }
 }

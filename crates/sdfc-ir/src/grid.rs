@@ -11,19 +11,27 @@
 //! child lies inside the grid, so for an exact field this is at most the true distance, it
 //! meets the inside value on the grid's faces, and it is 1-Lipschitz.
 
-use glam::Vec3;
+use glam::{Mat3, Vec3};
 
 use crate::bounds::{Aabb, Bounds};
 use crate::eval::Frame;
 use crate::expr::ExprPool;
 use crate::node::{Graph, N, Node};
 
-/// Unions with fewer children than this stay flat: their code is small and fast.
-pub const MIN_CHILDREN: usize = 64;
+/// A union of spheres alone with fewer than this stays flat: its code is small and as fast.
+/// On lavapipe 64 spheres are up to 1.4x slower through the grid (compute pass), 100 as
+/// fast and 300 2.5-3x faster (docs/performance.md).
+pub const MIN_SPHERES: usize = 100;
 
-/// Cells per child the grid aims at (about five listed children per cell for scattered
-/// spheres; finer grids were faster on lavapipe, see docs/performance.md).
-const CELLS_PER_CHILD: f32 = 32.0;
+/// A union with boxes among its instances and fewer instances than this stays flat: a box's
+/// record is 17 words to a sphere's 5, and on lavapipe 150 mixed instances were 2.2x slower
+/// through the grid, 400 1.1x faster (and their flat pipeline took 24 s to build, against 5).
+pub const MIN_INSTANCES: usize = 400;
+
+/// Cells per child the grid aims at, up to [`MAX_CELLS`]: fine cells list one or two
+/// children each, which on SIMD hardware beats the memory they cost (100 spheres on
+/// lavapipe: 178 ms per frame at 8 cells per child, 100 at 32, 84 at 128, 63 at 512).
+const CELLS_PER_CHILD: f32 = 512.0;
 
 /// The side, in cells, of the bins that children are sorted into while the lists are built.
 const BIN: u32 = 4;
@@ -61,6 +69,88 @@ fn outside(b: &Aabb, p: Vec3) -> f32 {
         .length()
 }
 
+/// What an instance is, as its record stores it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Instance {
+    /// The rigid map into the instance's frame: `q = rotation * p + translation`.
+    pub rotation: Mat3,
+    /// Its translation.
+    pub translation: Vec3,
+    /// Half sizes (a sphere's radius in x), scaled by the instance's uniform scales.
+    pub half: Vec3,
+    /// 0 for a sphere, 1 for a box.
+    pub kind: u32,
+    /// The innermost material painting it, if any.
+    pub material: Option<u32>,
+}
+
+impl Instance {
+    /// The instance that node `n` (an [`is_instance`] chain) stands for.
+    /// Spheres and boxes are homogeneous, `s f(q / s; h) = f(q; s h)`, so the chain's uniform
+    /// scales move into the sizes and the map stays rigid.
+    pub fn of(graph: &Graph, pool: &ExprPool, n: N) -> Instance {
+        let k = |e| {
+            pool.known(e)
+                .expect("an instance's parameters are constant")
+        };
+        // The point the current node sees is `a * p + b`; its distance is multiplied by `s`.
+        let (mut a, mut b, mut s) = (Mat3::IDENTITY, Vec3::ZERO, 1.0f32);
+        let mut material = None;
+        let mut n = n;
+        loop {
+            match graph.node(n) {
+                Node::Transform { m, t, child } => {
+                    let m = Mat3::from_cols_array(&m.map(k)).transpose();
+                    a = m * a;
+                    b = m * b + Vec3::from(t.map(k));
+                    n = *child;
+                }
+                Node::Scale { s: f, child } => {
+                    let f = k(*f);
+                    (a, b, s) = (a / f, b / f, s * f);
+                    n = *child;
+                }
+                Node::Paint { material: m, child } => {
+                    material = Some(*m);
+                    n = *child;
+                }
+                Node::Sphere { r } => {
+                    return Instance::new(a, b, s, Vec3::new(k(*r), 0.0, 0.0), 0, material);
+                }
+                Node::Box { h } => {
+                    return Instance::new(a, b, s, Vec3::from(h.map(k)), 1, material);
+                }
+                other => unreachable!("not an instance: {other:?}"),
+            }
+        }
+    }
+
+    /// Its exact distance at `p`.
+    pub fn distance(&self, p: Vec3) -> f32 {
+        let q = self.rotation * p + self.translation;
+        if self.kind == 0 {
+            return q.length() - self.half.x;
+        }
+        let e = q.abs() - self.half;
+        e.max(Vec3::ZERO).length() + e.max_element().min(0.0)
+    }
+
+    /// The material code its record stores: the IR material plus 1, or 0 for none.
+    pub fn code(&self) -> u32 {
+        self.material.map_or(0, |m| m + 1)
+    }
+
+    fn new(a: Mat3, b: Vec3, s: f32, h: Vec3, kind: u32, material: Option<u32>) -> Instance {
+        Instance {
+            rotation: a * s,
+            translation: b * s,
+            half: h * s,
+            kind,
+            material,
+        }
+    }
+}
+
 /// A baked grid over the children of one union.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Grid {
@@ -72,6 +162,8 @@ pub struct Grid {
     pub res: [u32; 3],
     /// The union's instances, which `items` index.
     pub children: Vec<N>,
+    /// The same instances as closed-form fields (what the shaders' records hold).
+    pub instances: Vec<Instance>,
     /// The union's other children, evaluated beside the grid as they are.
     pub rest: Vec<N>,
     /// Cell `k`'s list is `items[offsets[k]..offsets[k + 1]]`; cells run x fastest.
@@ -99,20 +191,34 @@ pub fn is_instance(graph: &Graph, pool: &ExprPool, n: N) -> bool {
     }
 }
 
-/// Whether a union of `children` becomes a grid: at least [`MIN_CHILDREN`] of them are
-/// instances (the others, such as a ground plane, stay beside it).
+/// Whether a union of `children` becomes a grid: at least [`MIN_SPHERES`] of them are
+/// instances, all spheres, or at least [`MIN_INSTANCES`] (the other children, such as a
+/// ground plane, stay beside it).
 pub fn qualifies(graph: &Graph, pool: &ExprPool, children: &[N]) -> bool {
-    children
+    let instances: Vec<N> = children
         .iter()
-        .filter(|&&c| is_instance(graph, pool, c))
-        .count()
-        >= MIN_CHILDREN
+        .copied()
+        .filter(|&c| is_instance(graph, pool, c))
+        .collect();
+    let spheres = instances.iter().all(|&c| is_sphere(graph, c));
+    instances.len() >= if spheres { MIN_SPHERES } else { MIN_INSTANCES }
+}
+
+/// Whether instance `n`'s leaf is a sphere.
+fn is_sphere(graph: &Graph, n: N) -> bool {
+    match graph.node(n) {
+        Node::Sphere { .. } => true,
+        Node::Transform { child, .. } | Node::Scale { child, .. } | Node::Paint { child, .. } => {
+            is_sphere(graph, *child)
+        }
+        _ => false,
+    }
 }
 
 impl Grid {
     /// The grid over the instances among a union's `children` (which must
-    /// [`qualify`](qualifies)), their fields evaluated by `frame`.
-    pub fn build(frame: &Frame, graph: &Graph, pool: &ExprPool, children: &[N]) -> Grid {
+    /// [`qualify`](qualifies)), their fields evaluated in closed form.
+    pub fn build(graph: &Graph, pool: &ExprPool, children: &[N]) -> Grid {
         let (children, rest): (Vec<N>, Vec<N>) =
             children.iter().partition(|&&c| is_instance(graph, pool, c));
         let mut bounds = Bounds::new(graph, pool);
@@ -133,16 +239,21 @@ impl Grid {
         // One cell of margin in all: every child's box lies strictly inside the grid.
         let res = extent.map(|e| (e / cell).ceil() as u32 + 1);
         let lo = [0, 1, 2].map(|a| centre[a] - res[a] as f32 * cell * 0.5);
+        let instances = children
+            .iter()
+            .map(|&c| Instance::of(graph, pool, c))
+            .collect();
         let mut grid = Grid {
             lo,
             cell,
             res,
             children,
+            instances,
             rest,
             offsets: vec![0],
             items: vec![],
         };
-        grid.fill(frame, &boxes, longest);
+        grid.fill(&boxes, longest);
         grid
     }
 
@@ -161,7 +272,7 @@ impl Grid {
     /// Every cell's list, found by searching rings of bins (cubes of `BIN` cells) outward
     /// from it over the children binned by their boxes' centres, until no unseen child can be
     /// listed.
-    fn fill(&mut self, frame: &Frame, boxes: &[Aabb], longest: f32) {
+    fn fill(&mut self, boxes: &[Aabb], longest: f32) {
         let bres = self.res.map(|r| r.div_ceil(BIN));
         let bin_index = |b: [u32; 3]| (b[0] + bres[0] * (b[1] + bres[1] * b[2])) as usize;
         let mut bins: Vec<Vec<u32>> = vec![vec![]; bres.iter().product::<u32>() as usize];
@@ -199,7 +310,7 @@ impl Grid {
                                 if outside(&boxes[i as usize], c) > best + slack {
                                     continue;
                                 }
-                                let d = frame.distance_of(this.children[i as usize], c);
+                                let d = this.instances[i as usize].distance(c);
                                 best = best.min(d);
                                 seen.push((d, i));
                             }

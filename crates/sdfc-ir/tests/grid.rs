@@ -58,12 +58,12 @@ fn lowered(root: &str) -> Program {
 }
 
 /// The grid over the root union's children.
-fn grid_of(p: &Program, frame: &Frame) -> Grid {
+fn grid_of(p: &Program) -> Grid {
     let Node::Union(children) = p.graph.node(p.root) else {
         panic!("the root is not a union: {:?}", p.graph.node(p.root));
     };
-    assert!(grid::qualifies(&p.graph, &p.pool, children));
-    Grid::build(frame, &p.graph, &p.pool, children)
+    // Built whether or not the union is large enough to get one by default.
+    Grid::build(&p.graph, &p.pool, children)
 }
 
 /// `grid` against the flat union at `pt`: equal inside the grid's box (up to f32 error),
@@ -92,7 +92,7 @@ fn scenes() -> Vec<(Program, f32)> {
 fn the_grid_is_the_flat_union_inside_and_never_above_it() {
     for (program, side) in scenes() {
         let frame = Frame::new(&program, 0.0);
-        let grid = grid_of(&program, &frame);
+        let grid = grid_of(&program);
         assert!(grid.items.len() < grid.cells() * 30, "lists too long");
         // Inside the grid, near the surface and far outside it.
         let half = Vec3::splat(side);
@@ -116,7 +116,7 @@ fn the_grid_is_the_flat_union_inside_and_never_above_it() {
 fn the_grid_is_1_lipschitz() {
     for (program, side) in scenes() {
         let frame = Frame::new(&program, 0.0);
-        let grid = grid_of(&program, &frame);
+        let grid = grid_of(&program);
         let half = Vec3::splat(side);
         let config = ProptestConfig::with_cases(cases(2000));
         proptest!(config, |(a in support::point(half), step in support::point(Vec3::splat(2.0)))| {
@@ -143,24 +143,31 @@ fn check_qualifies(root: &str, expected: bool) {
 
 #[test]
 fn only_large_unions_of_instances_qualify() {
-    let many = |leaf: &str| {
-        let leaves: Vec<String> = (0..grid::MIN_CHILDREN)
+    let count = |leaf: &str, n: usize| {
+        let leaves: Vec<String> = (0..n)
             .map(|i| format!("Translate(by: ({i}, 0, 0), child: {leaf})"))
             .collect();
         format!("Union([{}])", leaves.join(", "))
     };
-    check_qualifies(&many("Sphere(radius: 0.3)"), true);
+    let many = |leaf: &str| count(leaf, grid::MIN_INSTANCES);
+    check_qualifies(&count("Sphere(radius: 0.3)", grid::MIN_SPHERES), true);
     check_qualifies(&many("Box(half_size: 0.3)"), true);
+    // Boxes need more instances than spheres before their grid pays.
+    check_qualifies(&count("Box(half_size: 0.3)", grid::MIN_SPHERES), false);
+    check_qualifies(
+        &count("Box(half_size: 0.3)", grid::MIN_INSTANCES - 1),
+        false,
+    );
     check_qualifies(
         &many("Rotate(euler: (10, 20, 30), child: Scale(by: 0.5, child: Box(half_size: 0.3)))"),
         true,
     );
-    check_qualifies(&scattered(grid::MIN_CHILDREN - 1, false), false);
+    check_qualifies(&scattered(grid::MIN_SPHERES - 1, false), false);
     // Other children (a ground plane) stay beside the instances' grid.
     let ground = "Plane(normal: (0, 1, 0), offset: -1)";
     let root = many("Sphere(radius: 0.3)");
     check_qualifies(&format!("Union([{ground}, {root}])"), true);
-    let few = scattered(grid::MIN_CHILDREN - 1, false);
+    let few = scattered(grid::MIN_SPHERES - 1, false);
     check_qualifies(&format!("Union([{ground}, {few}])"), false);
     // Bounds, not exact distances: the grid's pruning and outside formula need exact fields.
     check_qualifies(&many("Torus(major: 0.3, minor: 0.1)"), false);
@@ -194,14 +201,14 @@ fn check_grids(root: &str, list: &str, expected: usize) {
 
 #[test]
 fn the_grid_word_bakes_qualifying_unions() {
-    let many = scattered(grid::MIN_CHILDREN, false);
+    let many = scattered(grid::MIN_SPHERES, false);
     check_grids(&many, "clip,tetra,shadow,grid", 1);
     check_grids(&many, "grid", 1);
     // The hierarchy leaves a union the grid bakes as it is.
     check_grids(&many, "bounds,grid", 1);
     check_grids(&many, "clip,tetra,shadow", 0);
     check_grids(&many, "bounds", 0);
-    check_grids(&scattered(grid::MIN_CHILDREN - 1, false), "grid", 0);
+    check_grids(&scattered(grid::MIN_SPHERES - 1, false), "grid", 0);
     // The optimiser flattens nested unions: the plane stays code beside the grid.
     let nested = format!("Union([Plane(normal: (0, 1, 0), offset: -20), {many}])");
     check_grids(&nested, "grid", 1);
@@ -242,9 +249,10 @@ fn evaluates_as_flat(
 
 #[test]
 fn the_evaluator_walks_the_grid_as_the_flat_union() {
-    let side = 4.0 * 300f32.cbrt();
+    let n = grid::MIN_INSTANCES;
+    let side = 4.0 * (n as f32).cbrt();
     for wrap in [false, true] {
-        let mut root = scattered(300, true);
+        let mut root = scattered(n, true);
         if wrap {
             root = format!("Union([Plane(normal: (0, 1, 0), offset: -40), {root}])");
         }

@@ -23,7 +23,16 @@ fn compare(repeated: &str, child: &str, offsets: &[Vec3], pts: &[Vec3]) -> Resul
         .iter()
         .map(|o| format!("Translate(by: ({}, {}, {}), child: {child})", o.x, o.y, o.z))
         .collect();
-    let union = program(&format!("Union([{}])", copies.join(", "))).expect("copies compile");
+    // The copies' exact union: flat, since a baked grid is only a bound outside its box.
+    let flat = Options {
+        accel: sdfc_ir::Accel {
+            grid: false,
+            ..Default::default()
+        },
+        ..Options::default()
+    };
+    let src = format!("Scene(root: Union([{}]))", copies.join(", "));
+    let union = support::lowered(&src, flat).expect("copies compile");
     let (f, g) = (Frame::new(&rep, 0.0), Frame::new(&union, 0.0));
     for &p in pts {
         let (a, b) = (f.distance(p), g.distance(p));
@@ -280,7 +289,16 @@ proptest! {
         let copies: Vec<String> = (-8..=8)
             .map(|i| format!("Translate(by: ({}, 0, 0), child: {c})", i as f32 * sx))
             .collect();
-        let union = program(&format!("Union([{}])", copies.join(", "))).expect("copies compile");
+        // The copies' exact union: flat, since a baked grid is only a bound outside its box.
+    let flat = Options {
+        accel: sdfc_ir::Accel {
+            grid: false,
+            ..Default::default()
+        },
+        ..Options::default()
+    };
+    let src = format!("Scene(root: Union([{}]))", copies.join(", "));
+    let union = support::lowered(&src, flat).expect("copies compile");
         let (f, g) = (Frame::new(&repeated, 0.0), Frame::new(&union, 0.0));
         // These fields are bounds, not distances, so a far copy may read lower than the
         // nearest: what must hold is that no copy's solid is missed.

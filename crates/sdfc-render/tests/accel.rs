@@ -90,22 +90,30 @@ fn the_default_accelerations_halve_the_primary_steps_of_tasks_1_to_5() {
     }
 }
 
-/// The baked grid keeps the picture of a scene large enough to get one: the CPU renderer walks
-/// it (the field is the flat union's inside the grid, a bound outside it).
+/// The baked grid keeps the picture of scenes large enough to get one: the CPU renderer walks
+/// it (the field is the flat union's inside the grid, a bound outside it, which soft shadows
+/// and the crowd's ground read too).
 #[test]
-fn the_grid_keeps_the_picture_of_many_spheres() {
-    let scene = "scenes/bench/spheres_100.ron";
-    let grid = Accel {
-        grid: true,
+fn the_grid_keeps_the_picture_of_many_instances() {
+    let flat = Accel {
+        grid: false,
         ..Default::default()
     };
-    assert_eq!(
-        program_with(scene, grid).grids.len(),
-        1,
-        "{scene} gets no grid"
-    );
-    for base in [Accel::naive(), Accel::default()] {
-        let (d, _, _) = check(scene, Accel { grid: true, ..base });
+    let spheres = "scenes/bench/spheres_100.ron";
+    assert_eq!(program_with(spheres, Accel::default()).grids.len(), 1);
+    for base in [Accel::naive(), flat] {
+        let (d, _, _) = check(spheres, Accel { grid: true, ..base });
         assert!(d.within_tolerance(), "{base} with grid: {d:?}");
     }
+    let crowd = common::crowd();
+    assert_eq!(crowd.grids.len(), 1, "the crowd gets no grid");
+    let mut without = crowd.clone();
+    without.grids.clear();
+    let req = request(&crowd, 160, 120, 0.4, View::Shaded);
+    let d = compare(
+        &cpu::render(&without, &req).rgba,
+        &cpu::render(&crowd, &req).rgba,
+    );
+    eprintln!("the crowd with and without its grid: {d:?}");
+    assert!(d.within_tolerance(), "the crowd with its grid: {d:?}");
 }

@@ -43,22 +43,32 @@ fn gpu_and_cpu_renders_agree_for_every_scene_view_and_shader() {
     }
 }
 
-/// A scene with a baked grid: the CPU renderer walks the grid, the shaders (which do not yet)
-/// the flat union, and the pictures agree.
+/// Scenes with a baked grid (on by default for a union of 100 spheres, or of 400 instances
+/// with boxes among them): the
+/// shaders walk it through the storage buffer, the CPU renderer through the IR, and the
+/// pictures and step counts agree.
 #[test]
-fn a_grid_scene_renders_alike_on_gpu_and_cpu() {
-    let Some(gpu) = common::gpu("the GPU comparison of a grid scene") else {
+fn grid_scenes_render_alike_on_gpu_and_cpu() {
+    let Some(gpu) = common::gpu("the GPU comparison of grid scenes") else {
         return;
     };
-    let accel = "clip,tetra,shadow,grid".parse().unwrap();
-    let p = common::program_with("scenes/bench/spheres_100.ron", accel);
-    assert_eq!(p.grids.len(), 1, "spheres_100 gets no grid");
-    let req = request(&p, 96, 72, View::Shaded);
-    let reference = cpu::render(&p, &req);
-    for path in [ShaderPath::Wgsl, ShaderPath::Glsl450] {
-        let img = gpu.prepare(&p, path).unwrap().render(&req).unwrap();
-        let d = compare(&img.rgba, &reference.rgba);
-        assert!(d.within_tolerance(), "{path:?}: {d:?}");
+    for (name, p) in [
+        ("spheres_100", program("scenes/bench/spheres_100.ron")),
+        ("crowd", common::crowd()),
+    ] {
+        assert_eq!(p.grids.len(), 1, "{name} gets no grid");
+        for view in [View::Shaded, View::Steps] {
+            let req = request(&p, 96, 72, view);
+            let reference = cpu::render(&p, &req);
+            for path in [ShaderPath::Wgsl, ShaderPath::Glsl450] {
+                let img = gpu.prepare(&p, path).unwrap().render(&req).unwrap();
+                let d = compare(&img.rgba, &reference.rgba);
+                assert!(d.within_tolerance(), "{name} {view:?} {path:?}: {d:?}");
+                let dm =
+                    (img.stats.mean - reference.stats.mean).abs() / reference.stats.mean.max(1.0);
+                assert!(dm < 0.02, "{name} {view:?} {path:?}: steps {dm}");
+            }
+        }
     }
 }
 

@@ -181,8 +181,9 @@ pub enum Command {
         #[command(flatten)]
         accel: AccelArgs,
         /// Benchmark this hand-written WGSL module (host interface: `vs_main`, `fs_main`,
-        /// optionally `fs_steps`) instead of the generated shader, with the scene's camera.
-        #[arg(long, value_name = "FILE.wgsl", conflicts_with_all = ["naive", "accel"])]
+        /// optionally `fs_steps`) instead of the generated shader, with the scene's camera;
+        /// with `--accel grid` it reads the scene's baked grids at binding 2.
+        #[arg(long, value_name = "FILE.wgsl", conflicts_with = "naive")]
         shader: Option<String>,
         /// The scene time in seconds (animated scenes' bounds and warps depend on it).
         #[arg(long, default_value_t = 0.0)]

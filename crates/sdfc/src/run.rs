@@ -19,14 +19,15 @@ pub fn compile_file(path: &str) -> Result<sdfc_ir::Program, Failure> {
     compile_with(path, sdfc_ir::Accel::default())
 }
 
-/// Says once on stderr, where `program` has baked grids, that the generated shaders still
-/// evaluate those unions flat (the same picture, slower), so that only the CPU renderer and
-/// `eval` walk them.
-fn shaders_walk_flat(program: &sdfc_ir::Program) {
-    if !program.grids.is_empty() {
+/// Says on stderr, where `program` has baked grids and `target` has no storage buffers
+/// (GLSL 3.30, ES 3.00, Shadertoy), that its shader evaluates those unions flat: the same
+/// picture, but its code grows with the instances.
+fn flat_for_target(program: &sdfc_ir::Program, target: sdfc::Target) {
+    if !program.grids.is_empty() && !target.reads_grids() {
+        let instances: usize = program.grids.iter().map(|(_, g)| g.children.len()).sum();
         eprintln!(
-            "sdfc: note: `grid`: the shaders evaluate the baked union flat; only the CPU \
-             renderer and `sdfc eval` walk its grid so far"
+            "sdfc: note: {} has no storage buffers, so this shader evaluates the {instances}              baked-grid instances as a flat union (its code grows with them); `--target wgsl`              and `glsl450` walk the grid",
+            target.name()
         );
     }
 }
@@ -45,8 +46,7 @@ fn write_grid(
     options: &sdfc::Options,
     output: Option<&str>,
 ) -> Result<(), Failure> {
-    let reads_grid = options.stage == sdfc::Stage::Fragment
-        && matches!(options.target, sdfc::Target::Wgsl | sdfc::Target::Glsl450);
+    let reads_grid = options.stage == sdfc::Stage::Fragment && options.target.reads_grids();
     if !reads_grid {
         return Ok(());
     }
@@ -130,7 +130,9 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
                 ));
             }
             let compiled = sdfc::Scene::load(&file)?.compile(options.accel)?;
-            shaders_walk_flat(compiled.program());
+            if options.stage == sdfc::Stage::Fragment {
+                flat_for_target(compiled.program(), options.target);
+            }
             let text = compiled.shader(options.target, options.stage)?;
             match check {
                 Some(expected) => crate::snapshot::check_one(&expected, &text, &file, options.target),
@@ -269,9 +271,6 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
                 fov,
             )?;
             let dev = render::Device::open(device)?;
-            if let render::Device::Gpu(_) = dev {
-                shaders_walk_flat(&program);
-            }
             let prepared = dev.prepare(&program, render::shader(target))?;
             let view = render::view(view);
             let shown = if output == "-" { "<stdout>" } else { output.as_str() };

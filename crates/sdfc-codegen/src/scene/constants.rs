@@ -4,6 +4,7 @@
 use sdfc_ir::{Program, Shadow};
 
 use crate::ast::{Const, Ex, Ty};
+use crate::scene::context::lit3;
 
 /// A constant whose type is its literal's.
 fn constant(name: &str, value: Ex, doc: &str) -> Const {
@@ -67,16 +68,58 @@ pub fn constants(p: &Program, grids: bool) -> Vec<Const> {
     if grids {
         for (g, base) in crate::grid::bases(p).into_iter().enumerate() {
             let (_, grid) = &p.grids[g];
-            all.push(Const {
-                name: format!("GRID{g}"),
-                ty: Ty::I32,
-                value: Ex::I(base as i32),
-                doc: format!(
-                    "Where baked grid {g} starts in grid_data: {} instances in {} cells.",
-                    grid.children.len(),
-                    grid.cells()
+            let name = |suffix: &str| format!("GRID{g}{suffix}");
+            let f = |v: u32| Ex::F(v as f32);
+            let rows = [
+                (
+                    name(""),
+                    Ty::I32,
+                    Ex::I(base as i32),
+                    format!(
+                        "Where baked grid {g} starts in grid_data: {} instances in {} cells.",
+                        grid.children.len(),
+                        grid.cells()
+                    ),
                 ),
-            });
+                (
+                    name("_LO"),
+                    Ty::Vec3,
+                    lit3(grid.lo),
+                    "Its lowest corner.".into(),
+                ),
+                (
+                    name("_CELL"),
+                    Ty::F32,
+                    Ex::F(grid.cell),
+                    "Its cells' side.".into(),
+                ),
+                (
+                    name("_RES"),
+                    Ty::Vec3,
+                    Ex::vec3(f(grid.res[0]), f(grid.res[1]), f(grid.res[2])),
+                    "Its cells along x, y and z.".into(),
+                ),
+                (
+                    name("_RECORDS"),
+                    Ty::I32,
+                    Ex::I(crate::grid::records_start(grid) as i32),
+                    "Where its instance records start, in words from GRID{g}."
+                        .replace("{g}", &g.to_string()),
+                ),
+                (
+                    name("_KINDS"),
+                    Ty::I32,
+                    Ex::I(crate::grid::kinds(grid) as i32),
+                    "Its records' form: 0 balls only, 1 rounded turned boxes (balls among them)."
+                        .into(),
+                ),
+            ];
+            all.extend(rows.into_iter().map(|(name, ty, value, doc)| Const {
+                name,
+                ty,
+                value,
+                doc,
+            }));
         }
     }
     all

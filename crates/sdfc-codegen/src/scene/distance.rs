@@ -193,7 +193,7 @@ impl Distances<'_, '_> {
         };
         if let Some(g) = cx.grid(n) {
             // The instances through the grid, the union's other children as they are.
-            let walk = Ex::prelude(Name::GridDistance, vec![p.clone(), grid_const(g)]);
+            let walk = Ex::prelude(Name::GridDistance, grid_args(p.clone(), g));
             let mut d = b.bind(Slot::Distance, walk, Some(grid_comment(cx, g)));
             for &r in &cx.p.grids[g].1.rest {
                 let e = self.dist(b, r, p, own_def);
@@ -458,9 +458,14 @@ impl Distances<'_, '_> {
     }
 }
 
-/// `GRIDg`, where baked grid `g` starts in the storage buffer.
-pub fn grid_const(g: usize) -> Ex {
-    Ex::var(format!("GRID{g}"))
+/// The arguments after the point of a walk of baked grid `g`: its constants `GRIDg`,
+/// `GRIDg_LO`, `GRIDg_CELL`, `GRIDg_RES`, `GRIDg_RECORDS` and `GRIDg_KINDS`.
+pub fn grid_args(p: Ex, g: usize) -> Vec<Ex> {
+    let mut args = vec![p];
+    for suffix in ["", "_LO", "_CELL", "_RES", "_RECORDS", "_KINDS"] {
+        args.push(Ex::var(format!("GRID{g}{suffix}")));
+    }
+    args
 }
 
 /// The trailing comment of a grid walk: what the grid holds.

@@ -10,7 +10,7 @@ use sdfc_ir::node::{N, Node};
 
 use super::body::{Body, Slot};
 use super::context::{Ctx, lit3};
-use super::distance::{Distances, edge, grid_comment, grid_const, signed};
+use super::distance::{Distances, edge, grid_args, grid_comment, signed};
 use super::module::Helper;
 use super::space::{post, space};
 use crate::ast::{Ex, Function, St, Ty};
@@ -214,14 +214,14 @@ impl<'a, 'p> Surfaces<'a, 'p> {
     fn grid_sample_function(&mut self, g: usize, inherited: u32) -> String {
         let cx = self.d.cx;
         let grid = &cx.p.grids[g].1;
-        let nearest = Ex::prelude(Name::GridNearest, vec![Ex::var("p"), grid_const(g)]);
+        let nearest = Ex::prelude(Name::GridNearest, grid_args(Ex::var("p"), g));
         let mut body = vec![St::Let {
             name: "g".into(),
             ty: Ty::Vec2,
             value: nearest,
             comment: Some(format!("{}; y: its material code", grid_comment(cx, g))),
         }];
-        let codes = crate::grid::codes(cx.p, grid);
+        let codes = crate::grid::codes(grid);
         let mut sample = |code: u32| {
             let m = code.checked_sub(1).unwrap_or(inherited);
             self.used.insert(m);

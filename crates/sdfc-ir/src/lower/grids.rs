@@ -3,7 +3,6 @@
 
 use std::collections::HashSet;
 
-use crate::eval::Frame;
 use crate::grid::{self, Grid};
 use crate::node::{N, Node};
 use crate::program::{Program, Texture};
@@ -29,11 +28,10 @@ pub(super) fn apply(program: &mut Program) {
         })
         .collect();
     unions.sort_unstable_by_key(|(n, _)| *n);
-    // Instances are constant, so the lists baked at time 0 hold at every time.
-    let frame = Frame::new(program, 0.0);
+    // Instances are constant, so the lists hold at every time.
     let grids: Vec<(N, Grid)> = unions
         .into_iter()
-        .map(|(n, c)| (n, Grid::build(&frame, &program.graph, &program.pool, c)))
+        .map(|(n, c)| (n, Grid::build(&program.graph, &program.pool, c)))
         .collect();
     program.grids = grids;
 }

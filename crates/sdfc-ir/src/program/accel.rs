@@ -87,7 +87,8 @@ impl Accel {
 }
 
 /// The default set: ray clipping with exact planes, verified over-relaxation, tetrahedral
-/// normals and shadow-ray exits. The pixel cone changes the picture on the tasks, and the
+/// normals, shadow-ray exits and baked grids (for unions of 100 or more instances; never
+/// slower than their flat code on lavapipe, see docs/performance.md). The pixel cone changes the picture on the tasks, and the
 /// bounding-volume hierarchy is faster on the CPU renderer but slower on lavapipe (see
 /// docs/performance.md): each is opt-in with `--accel`.
 impl Default for Accel {
@@ -97,6 +98,7 @@ impl Default for Accel {
             relax: DEFAULT_RELAX,
             tetra: true,
             shadow_exit: true,
+            grid: true,
             ..Accel::naive()
         }
     }
@@ -223,8 +225,8 @@ mod tests {
     fn lists_read_as_sets() {
         check("", Accel::naive());
         check("none", Accel::naive());
-        check("clip,relax,tetra,shadow", Accel::default());
-        check(" clip ,relax, tetra,,shadow ", Accel::default());
+        check("clip,relax,tetra,shadow,grid", Accel::default());
+        check(" clip ,relax, tetra,,shadow ,grid", Accel::default());
         check("bounds", naive_with(|a| a.bounds = true));
         check("cone", naive_with(|a| a.cone = DEFAULT_CONE));
         check("relax", naive_with(|a| a.relax = DEFAULT_RELAX));
@@ -235,9 +237,9 @@ mod tests {
         check("shadow", naive_with(|a| a.shadow_exit = true));
         check("grid", naive_with(|a| a.grid = true));
         check(
-            "clip,relax,tetra,shadow,grid",
+            "clip,relax,tetra,shadow",
             Accel {
-                grid: true,
+                grid: false,
                 ..Accel::default()
             },
         );

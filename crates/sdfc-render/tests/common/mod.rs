@@ -65,3 +65,34 @@ pub fn skip_without(error: &dyn std::fmt::Display, what: &str, needs: &str) {
     assert!(allowed, "{error}: {what} {needs}");
     eprintln!("skipping {what}: {error}");
 }
+
+/// A union of 400 instances of every kind a grid record holds (balls, turned boxes, scaled
+/// and painted cubes) on a lattice, beside a ground plane, lit with soft shadows.
+pub fn crowd() -> Program {
+    let mut children = vec!["Material(name: \"ground\", child: Plane(offset: -1))".to_string()];
+    for i in 0..400 {
+        let (x, z) = ((i % 20) as f32 * 1.4 - 13.3, (i / 20) as f32 * 1.4 - 13.3);
+        let shape = match i % 4 {
+            0 => "Sphere(radius: 0.55)".to_string(),
+            1 => format!(
+                "Rotate(euler: ({}, {}, 0), child: Box(half_size: (0.5, 0.3, 0.4)))",
+                i * 7 % 90,
+                i * 13 % 90
+            ),
+            2 => "Material(name: \"red\", child: Scale(by: 0.4, child: Box(half_size: 1)))"
+                .to_string(),
+            _ => "Material(name: \"gold\", child: Sphere(radius: 0.4))".to_string(),
+        };
+        let y = (i % 3) as f32 * 0.3;
+        children.push(format!("Translate(by: ({x}, {y}, {z}), child: {shape})"));
+    }
+    let src = format!(
+        "Scene(name: \"crowd\", root: Union([{}]), materials: {{\"red\": (color: (0.9, 0.2, \
+         0.2)), \"gold\": (color: (0.9, 0.7, 0.2), specular: 0.6), \"ground\": (color: (0.5, \
+         0.5, 0.5))}}, lights: [Directional(direction: (-0.4, -1, -0.3), shadow: Soft(k: 16))], \
+         cameras: {{\"view\": (position: (0, 12, 22), target: (0, 0, 0))}}, camera: \"view\")",
+        children.join(", ")
+    );
+    let loaded = sdfc_scene::from_bytes("crowd.ron", src.as_bytes()).unwrap();
+    sdfc_ir::compile_with(&loaded, Accel::default()).unwrap()
+}
