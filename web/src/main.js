@@ -76,7 +76,7 @@ async function rebuild(text, { resetCamera = false, editedAt = null } = {}) {
   try {
     const sources =
       view.wants === "wgsl"
-        ? [scene.shader("wgsl", "fragment")]
+        ? [scene.shader("wgsl", "fragment"), scene.grid_data()]
         : [scene.shader("glsl300es", "vertex"), scene.shader("glsl300es", "fragment")];
     t1 = performance.now();
     await view.setShaders(...sources);

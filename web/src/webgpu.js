@@ -1,5 +1,6 @@
 // The WebGPU view, used where the browser offers an adapter: the scene's `wgsl` module
-// (vs_main and fs_main) with the host interface's 48-byte uniform block.
+// (vs_main and fs_main) with the host interface's 48-byte uniform block and, for a scene
+// with baked grids, their words in a storage buffer at binding 2.
 
 /** A WebGPU view of `canvas`, or null where the browser has no WebGPU adapter. */
 export async function createWebGPUView(canvas) {
@@ -23,13 +24,15 @@ class WebGPUView {
     this.uniforms = device.createBuffer({ size: 48, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
     this.pipeline = null;
     this.bindGroup = null;
+    this.grid = null;
     // A validation error is a compiler bug; it is reported, and the old pipeline is dropped
     // only once the new one is known to be good.
     device.addEventListener("uncapturederror", (e) => console.error(`WebGPU: ${e.error.message}`));
   }
 
-  /** Builds the pipeline of a WGSL module; throws the WebGPU compiler's messages. */
-  async setShaders(wgsl) {
+  /** Builds the pipeline of a WGSL module and binds `grid` (the scene's baked grids'
+   * words, a Uint32Array, empty for most scenes); throws the WebGPU compiler's messages. */
+  async setShaders(wgsl, grid = new Uint32Array(0)) {
     const device = this.device;
     device.pushErrorScope("validation");
     const module = device.createShaderModule({ code: wgsl });
@@ -48,11 +51,17 @@ class WebGPUView {
     });
     const error = await device.popErrorScope();
     if (error) throw new Error(`WebGPU rejected the generated WGSL (a compiler bug, please report it): ${error.message}`);
+    const entries = [{ binding: 0, resource: { buffer: this.uniforms } }];
+    if (grid.length > 0) {
+      // Only a shader of a scene with grids declares binding 2; "auto" layouts have it then.
+      const buffer = device.createBuffer({ size: grid.byteLength, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST });
+      device.queue.writeBuffer(buffer, 0, grid);
+      entries.push({ binding: 2, resource: { buffer } });
+    }
+    this.grid?.destroy();
+    this.grid = entries[1]?.resource.buffer ?? null;
     this.pipeline = pipeline;
-    this.bindGroup = device.createBindGroup({
-      layout: pipeline.getBindGroupLayout(0),
-      entries: [{ binding: 0, resource: { buffer: this.uniforms } }],
-    });
+    this.bindGroup = device.createBindGroup({ layout: pipeline.getBindGroupLayout(0), entries });
   }
 
   /** One frame at the canvas's size. Unlike WebGL2's, `sync` can't wait for the GPU: the

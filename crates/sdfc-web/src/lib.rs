@@ -63,6 +63,13 @@ impl Scene {
         self.compiled.name().to_string()
     }
 
+    /// The baked grids' words (a `Uint32Array`, empty when the scene has none), which the
+    /// `wgsl` shader reads from a storage buffer at group 0, binding 2
+    /// (docs/host-interface.md, "Baked grids").
+    pub fn grid_data(&self) -> Vec<u32> {
+        self.compiled.grid_data()
+    }
+
     /// Every camera (presets first) as a JSON array of `{name, position, target, fov_y}`.
     pub fn cameras(&self) -> String {
         to_json(&self.compiled.cameras())

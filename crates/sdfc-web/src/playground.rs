@@ -76,6 +76,11 @@ impl Compiled {
         self.compiled.name()
     }
 
+    /// The baked grids' words that the `wgsl` shader reads at binding 2.
+    pub fn grid_data(&self) -> Vec<u32> {
+        self.compiled.grid_data()
+    }
+
     /// Every camera, presets first.
     pub fn cameras(&self) -> Vec<CameraInfo> {
         self.compiled

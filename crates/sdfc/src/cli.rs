@@ -32,8 +32,8 @@ pub enum Command {
         #[arg(long, value_enum, default_value = "fragment")]
         stage: StageArg,
         /// Write to this file instead of standard output (`-` is standard output). A WGSL or
-        /// GLSL 4.50 fragment shader of a scene with baked grids (`--accel grid`) also writes
-        /// the words it reads at binding 2 to OUTPUT.grid.
+        /// GLSL 4.50 fragment shader of a scene with baked grids (large unions, by default)
+        /// also writes the words it reads at binding 2 to OUTPUT.grid.
         #[arg(short, long)]
         output: Option<String>,
         /// Write nothing; exit 0 if EXPECTED holds exactly this output, else print a unified
