@@ -12,6 +12,8 @@
 set -u
 for f in .gl/*.deb; do dpkg -x $f /; done; ldconfig
 B=$PWD/.device/sdfc
+# The default set without the baked grid: the flat union of a large scene.
+FLAT="--accel clip,relax,tetra,shadow"
 nvidia-smi -L > $OUT/probe.txt 2>&1
 probe=$($B bench scenes/task1.ron --width 64 --height 48 --frames 1 2>&1)
 if ! echo "$probe" | grep -qi nvidia; then
@@ -46,14 +48,36 @@ done
 } > $OUT/appendix.jsonl 2>> $OUT/err.txt
 {
 for n in 100; do
-  for a in "" "--accel clip,tetra,shadow,bounds" "--naive"; do
+  for a in "" "--accel clip,relax,tetra,shadow,bounds" "--naive"; do
     timeout 60 $B bench scenes/bench/spheres_$n.ron $a --width 1920 --height 1080 --frames 10
   done
 done
-# The flat union of 1,000 spheres: how long the driver takes to build it, if at all.
-s=$(date +%s); timeout 90 $B bench scenes/bench/spheres_1000.ron --width 1920 --height 1080 --frames 5
-echo "{\"spheres_1000_seconds\":$(( $(date +%s) - s ))}"
+# The flat union of 1,000 spheres: how long the driver takes to build it, if at all (on the
+# H200, 58 s and then a lost device).
+s=$(date +%s); timeout 90 $B bench scenes/bench/spheres_1000.ron $FLAT --width 1920 --height 1080 --frames 5
+echo "{\"spheres_1000_flat_seconds\":$(( $(date +%s) - s ))}"
 } > $OUT/scaling.jsonl 2>> $OUT/err.txt
+# The baked grid against the flat union (issue 13, item 4), both passes, with each run's
+# wall time (compile, grid, pipeline and frames).
+grid_run() { # label args...
+  local l=$1; shift
+  local s=$(date +%s.%N)
+  local out=$(timeout 120 $B bench "$@" --width 1920 --height 1080 --frames 20 2>>$OUT/err.txt | tail -1)
+  echo "{\"label\":\"$l\",\"wall_s\":$(awk "BEGIN{print $(date +%s.%N) - $s}"),\"result\":${out:-null}}"
+}
+{
+for p in compute fragment; do
+  for i in 1 2; do
+    grid_run "100 grid $p" scenes/bench/spheres_100.ron --pass $p
+    grid_run "100 flat $p" scenes/bench/spheres_100.ron $FLAT --pass $p
+  done
+  grid_run "1000 grid $p" scenes/bench/spheres_1000.ron --pass $p
+  grid_run "10000 grid $p" scenes/bench/spheres_10000.ron --pass $p
+  grid_run "crowd_400 grid $p" scenes/bench/crowd_400.ron --pass $p
+  grid_run "crowd_1000 grid $p" scenes/bench/crowd_1000.ron --pass $p
+done
+grid_run "crowd_400 flat compute" scenes/bench/crowd_400.ron $FLAT
+} > $OUT/grid.jsonl
 # The run-to-run spread: the task table again.
 SDFC=$B timeout 240 sh docs/performance.sh 1920 1080 30 >> $OUT/tasks.md 2>> $OUT/err.txt
 echo done
