@@ -41,6 +41,23 @@ const NOT_TWINNED: &[(&str, &str)] = &[
         "count_shadow_step",
         "the step-statistics hook, called by shadow_ray (gpu_vs_cpu.rs step counts)",
     ),
+    (
+        "grid_word",
+        "reads the baked grids' storage buffer (gpu_vs_cpu.rs's grid scenes; sdfc-codegen's \
+         tests/grid_data.rs twins the walk over the words)",
+    ),
+    (
+        "grid_instance",
+        "reads the baked grids' storage buffer (gpu_vs_cpu.rs's grid scenes; grid_data.rs)",
+    ),
+    (
+        "grid_nearest",
+        "reads the baked grids' storage buffer (gpu_vs_cpu.rs's grid scenes; grid_data.rs)",
+    ),
+    (
+        "grid_distance",
+        "reads the baked grids' storage buffer (gpu_vs_cpu.rs's grid scenes; grid_data.rs)",
+    ),
 ];
 
 /// What the constants the prelude reads are set to in the test shader (and passed to the
@@ -2008,7 +2025,8 @@ fn every_twinned_prelude_item_agrees_with_its_cpu_twin_on_the_gpu() {
 }
 
 /// The scene code's functions: an item that reaches one exists only inside a scene's shader.
-const SCENE_CODE: [&str; 11] = [
+const SCENE_CODE: [&str; 12] = [
+    "grid_data",
     "sdf_scene",
     "sample_scene",
     "scene_span",

@@ -171,7 +171,12 @@ fn large_unions_split_into_small_functions_that_validate() {
         .collect();
     let src = format!("Scene(root: Union([{}]))", spheres.join(", "));
     let loaded = sdfc_scene::from_bytes("big.ron", src.as_bytes()).unwrap();
-    let program = sdfc_ir::compile(&loaded).unwrap();
+    // Without the baked grid, which would keep these spheres out of the code altogether.
+    let flat = sdfc_ir::Accel {
+        grid: false,
+        ..Default::default()
+    };
+    let program = sdfc_ir::compile_with(&loaded, flat).unwrap();
     for target in Target::ALL {
         let text = sdfc_codegen::generate(&program, target, Stage::Fragment).unwrap();
         assert_eq!(
@@ -181,4 +186,47 @@ fn large_unions_split_into_small_functions_that_validate() {
             target.name()
         );
     }
+}
+
+#[test]
+fn a_baked_grid_keeps_the_shader_the_same_size_for_any_number_of_spheres() {
+    let shader = |n: usize, target: Target| {
+        let spheres: Vec<String> = (0..n)
+            .map(|i| {
+                format!(
+                    "Translate(by: ({}, 0, {}), child: Sphere(radius: 0.4))",
+                    i % 20,
+                    i / 20
+                )
+            })
+            .collect();
+        let src = format!("Scene(root: Union([{}]))", spheres.join(", "));
+        let loaded = sdfc_scene::from_bytes("balls.ron", src.as_bytes()).unwrap();
+        let program = sdfc_ir::compile(&loaded).unwrap();
+        sdfc_codegen::generate(&program, target, Stage::Fragment).unwrap()
+    };
+    for target in [Target::Wgsl, Target::Glsl450] {
+        let (small, large) = (shader(200, target), shader(600, target));
+        // Only the grid's constants (its corner, cells and where its records start) differ.
+        assert!(
+            small.len().abs_diff(large.len()) < 100,
+            "{}: {} bytes for 200 spheres, {} for 600",
+            target.name(),
+            small.len(),
+            large.len()
+        );
+        assert!(
+            large.contains("grid_distance(p, GRID0"),
+            "{}",
+            target.name()
+        );
+    }
+    // Without storage buffers the union is code, and grows with it.
+    let (small, large) = (shader(200, Target::Glsl330), shader(600, Target::Glsl330));
+    assert!(
+        large.len() > 2 * small.len(),
+        "{} vs {}",
+        small.len(),
+        large.len()
+    );
 }
