@@ -14,6 +14,19 @@ fn program(root: &str) -> Option<Program> {
     support::lowered(&format!("Scene(root: {root})"), Options::default()).ok()
 }
 
+/// The copies' exact union: flat, since a baked grid is only a bound outside its box.
+fn union_of(copies: &[String]) -> Program {
+    let flat = Options {
+        accel: sdfc_ir::Accel {
+            grid: false,
+            ..Default::default()
+        },
+        ..Options::default()
+    };
+    let src = format!("Scene(root: Union([{}]))", copies.join(", "));
+    support::lowered(&src, flat).expect("copies compile")
+}
+
 /// `Repeat`/`RepeatLimited` of `child` against the union of its copies at `offsets`.
 fn compare(repeated: &str, child: &str, offsets: &[Vec3], pts: &[Vec3]) -> Result<(), String> {
     let Some(rep) = program(repeated) else {
@@ -23,16 +36,7 @@ fn compare(repeated: &str, child: &str, offsets: &[Vec3], pts: &[Vec3]) -> Resul
         .iter()
         .map(|o| format!("Translate(by: ({}, {}, {}), child: {child})", o.x, o.y, o.z))
         .collect();
-    // The copies' exact union: flat, since a baked grid is only a bound outside its box.
-    let flat = Options {
-        accel: sdfc_ir::Accel {
-            grid: false,
-            ..Default::default()
-        },
-        ..Options::default()
-    };
-    let src = format!("Scene(root: Union([{}]))", copies.join(", "));
-    let union = support::lowered(&src, flat).expect("copies compile");
+    let union = union_of(&copies);
     let (f, g) = (Frame::new(&rep, 0.0), Frame::new(&union, 0.0));
     for &p in pts {
         let (a, b) = (f.distance(p), g.distance(p));
@@ -289,16 +293,7 @@ proptest! {
         let copies: Vec<String> = (-8..=8)
             .map(|i| format!("Translate(by: ({}, 0, 0), child: {c})", i as f32 * sx))
             .collect();
-        // The copies' exact union: flat, since a baked grid is only a bound outside its box.
-    let flat = Options {
-        accel: sdfc_ir::Accel {
-            grid: false,
-            ..Default::default()
-        },
-        ..Options::default()
-    };
-    let src = format!("Scene(root: Union([{}]))", copies.join(", "));
-    let union = support::lowered(&src, flat).expect("copies compile");
+        let union = union_of(&copies);
         let (f, g) = (Frame::new(&repeated, 0.0), Frame::new(&union, 0.0));
         // These fields are bounds, not distances, so a far copy may read lower than the
         // nearest: what must hold is that no copy's solid is missed.

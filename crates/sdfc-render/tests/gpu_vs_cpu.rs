@@ -22,23 +22,27 @@ fn gpu_and_cpu_renders_agree_for_every_scene_view_and_shader() {
         return;
     };
     for scene in scenes() {
-        let p = program(&scene);
-        for view in [View::Shaded, View::Steps] {
-            let req = request(&p, 96, 72, view);
-            let reference = cpu::render(&p, &req);
-            for path in [ShaderPath::Wgsl, ShaderPath::Glsl450] {
-                let img = gpu.prepare(&p, path).unwrap().render(&req).unwrap();
-                let d = compare(&img.rgba, &reference.rgba);
-                assert!(d.within_tolerance(), "{scene} {view:?} {path:?}: {d:?}");
-                let dm =
-                    (img.stats.mean - reference.stats.mean).abs() / reference.stats.mean.max(1.0);
-                assert!(
-                    dm < 0.02,
-                    "{scene} {view:?} {path:?}: mean steps {} vs {}",
-                    img.stats.mean,
-                    reference.stats.mean
-                );
-            }
+        agrees(&gpu, &scene, &program(&scene));
+    }
+}
+
+/// `p`'s pictures and mean steps, shaded and in the step view, through WGSL and GLSL 4.50,
+/// against the CPU renderer's.
+fn agrees(gpu: &Gpu, name: &str, p: &Program) {
+    for view in [View::Shaded, View::Steps] {
+        let req = request(p, 96, 72, view);
+        let reference = cpu::render(p, &req);
+        for path in [ShaderPath::Wgsl, ShaderPath::Glsl450] {
+            let img = gpu.prepare(p, path).unwrap().render(&req).unwrap();
+            let d = compare(&img.rgba, &reference.rgba);
+            assert!(d.within_tolerance(), "{name} {view:?} {path:?}: {d:?}");
+            let dm = (img.stats.mean - reference.stats.mean).abs() / reference.stats.mean.max(1.0);
+            assert!(
+                dm < 0.02,
+                "{name} {view:?} {path:?}: mean steps {} vs {}",
+                img.stats.mean,
+                reference.stats.mean
+            );
         }
     }
 }
@@ -57,18 +61,7 @@ fn grid_scenes_render_alike_on_gpu_and_cpu() {
         ("crowd", common::crowd()),
     ] {
         assert_eq!(p.grids.len(), 1, "{name} gets no grid");
-        for view in [View::Shaded, View::Steps] {
-            let req = request(&p, 96, 72, view);
-            let reference = cpu::render(&p, &req);
-            for path in [ShaderPath::Wgsl, ShaderPath::Glsl450] {
-                let img = gpu.prepare(&p, path).unwrap().render(&req).unwrap();
-                let d = compare(&img.rgba, &reference.rgba);
-                assert!(d.within_tolerance(), "{name} {view:?} {path:?}: {d:?}");
-                let dm =
-                    (img.stats.mean - reference.stats.mean).abs() / reference.stats.mean.max(1.0);
-                assert!(dm < 0.02, "{name} {view:?} {path:?}: steps {dm}");
-            }
-        }
+        agrees(&gpu, name, &p);
     }
 }
 
