@@ -83,6 +83,15 @@ pub fn run(
         };
         let stem = rel.to_string_lossy();
         let stem = stem.strip_suffix(".ron").unwrap_or(&stem);
+        if targets.iter().any(|t| t.reads_grids()) && !compiled.program().grids.is_empty() {
+            // Megabytes of words would drown the diffs; the shader's GRIDn constants change
+            // whenever the grid does.
+            eprintln!(
+                "sdfc snapshot: note: {} has baked grids; their words are not snapshotted \
+                 (`sdfc compile -o OUT` writes them to OUT.grid)",
+                path.display()
+            );
+        }
         for &target in targets {
             let name = PathBuf::from(format!("{stem}{}", suffix(target)));
             let file = out_root.join(&name);
