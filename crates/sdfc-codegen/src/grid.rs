@@ -77,7 +77,12 @@ pub fn bases(program: &Program) -> Vec<usize> {
 
 /// How many words grid `g` takes: its header, offsets and items, then its records.
 fn words(g: &Grid) -> usize {
-    records_start(g) + records(g).len()
+    records_start(g) + g.instances.len() * record_words(g)
+}
+
+/// The size of each of grid `g`'s records.
+fn record_words(g: &Grid) -> usize {
+    if kinds(g) == 0 { SPHERE } else { BOX }
 }
 
 /// Grid `g`'s records, one after another.

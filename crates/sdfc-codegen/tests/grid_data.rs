@@ -4,7 +4,7 @@
 
 use glam::Vec3;
 use sdfc_codegen::grid::HEADER;
-use sdfc_ir::eval::Frame;
+use sdfc_ir::eval::{Frame, sd_box};
 use sdfc_ir::{Accel, Program};
 
 /// A fixed-seed generator of numbers in 0..1.
@@ -83,9 +83,7 @@ fn nearest(words: &[u32], g: usize, spheres: bool, p: Vec3) -> (f32, u32) {
                 v(4).dot(q) + f(r + 7),
                 v(8).dot(q) + f(r + 11),
             );
-            let e = local.abs() - v(12);
-            let boxed = e.max(Vec3::ZERO).length() + e.max_element().min(0.0);
-            (boxed - f(r + 15), r + 16)
+            (sd_box(local, v(12)) - f(r + 15), r + 16)
         };
         if d < best {
             (best, code) = (d, words[last]);

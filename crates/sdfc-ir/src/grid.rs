@@ -14,7 +14,7 @@
 use glam::{Mat3, Vec3};
 
 use crate::bounds::{Aabb, Bounds};
-use crate::eval::Frame;
+use crate::eval::{Frame, sd_box, sd_sphere};
 use crate::expr::ExprPool;
 use crate::node::{Graph, N, Node};
 
@@ -129,10 +129,10 @@ impl Instance {
     pub fn distance(&self, p: Vec3) -> f32 {
         let q = self.rotation * p + self.translation;
         if self.kind == 0 {
-            return q.length() - self.half.x;
+            sd_sphere(q, self.half.x)
+        } else {
+            sd_box(q, self.half)
         }
-        let e = q.abs() - self.half;
-        e.max(Vec3::ZERO).length() + e.max_element().min(0.0)
     }
 
     /// The material code its record stores: the IR material plus 1, or 0 for none.
@@ -200,19 +200,10 @@ pub fn qualifies(graph: &Graph, pool: &ExprPool, children: &[N]) -> bool {
         .copied()
         .filter(|&c| is_instance(graph, pool, c))
         .collect();
-    let spheres = instances.iter().all(|&c| is_sphere(graph, c));
+    let spheres = instances
+        .iter()
+        .all(|&c| Instance::of(graph, pool, c).kind == 0);
     instances.len() >= if spheres { MIN_SPHERES } else { MIN_INSTANCES }
-}
-
-/// Whether instance `n`'s leaf is a sphere.
-fn is_sphere(graph: &Graph, n: N) -> bool {
-    match graph.node(n) {
-        Node::Sphere { .. } => true,
-        Node::Transform { child, .. } | Node::Scale { child, .. } | Node::Paint { child, .. } => {
-            is_sphere(graph, *child)
-        }
-        _ => false,
-    }
 }
 
 impl Grid {

@@ -103,8 +103,7 @@ pub fn constants(p: &Program, grids: bool) -> Vec<Const> {
                     name("_RECORDS"),
                     Ty::I32,
                     Ex::I(crate::grid::records_start(grid) as i32),
-                    "Where its instance records start, in words from GRID{g}."
-                        .replace("{g}", &g.to_string()),
+                    format!("Where its instance records start, in words from GRID{g}."),
                 ),
                 (
                     name("_KINDS"),

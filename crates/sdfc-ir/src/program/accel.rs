@@ -87,8 +87,9 @@ impl Accel {
 }
 
 /// The default set: ray clipping with exact planes, verified over-relaxation, tetrahedral
-/// normals, shadow-ray exits and baked grids (for unions of 100 or more instances; never
-/// slower than their flat code on lavapipe, see docs/performance.md). The pixel cone changes the picture on the tasks, and the
+/// normals, shadow-ray exits and baked grids (for unions of 100 or more spheres, or of 400
+/// or more instances with boxes among them, where they are never slower than the flat code
+/// on lavapipe). The pixel cone changes the picture on the tasks, and the
 /// bounding-volume hierarchy is faster on the CPU renderer but slower on lavapipe (see
 /// docs/performance.md): each is opt-in with `--accel`.
 impl Default for Accel {
