@@ -2,6 +2,8 @@
 //! shader as it is generated, and glslangValidator checks the GLSL dialects as drivers read
 //! them; the CPU evaluator gives the values the language defines.
 
+mod glslang;
+
 use glam::Vec3;
 use sdfc_codegen::{Stage, Target};
 
@@ -14,38 +16,14 @@ fn load(src: &str) -> sdfc_ir::Program {
     sdfc_ir::compile(&loaded).unwrap_or_else(|d| panic!("{src}: {d:?}"))
 }
 
-fn glslang(source: &str, vulkan: bool) -> Result<(), String> {
-    let dir = std::env::temp_dir().join(format!("sdfc-expr-glslang-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("shader.frag");
-    std::fs::write(&path, source).unwrap();
-    let mut cmd = std::process::Command::new("glslangValidator");
-    if vulkan {
-        cmd.arg("-V").arg("-o").arg(dir.join("shader.spv"));
-    }
-    let out = cmd.arg(&path).output().map_err(|e| {
-        format!("glslangValidator could not run ({e}); install Debian's glslang-tools")
-    })?;
-    if out.status.success() {
-        Ok(())
-    } else {
-        Err(String::from_utf8_lossy(&out.stdout).into_owned())
-    }
-}
-
 /// Has glslangValidator check `code`, generated for `target`, as a driver reads it: the
 /// Shadertoy body inside the site's ES 3.00 wrapper, GLSL 4.50 for Vulkan. WGSL is naga's.
 fn glslang_accepts(target: Target, code: &str) {
     let checked = match target {
         Target::Wgsl => return,
-        Target::Shadertoy => glslang(
-            &format!(
-                "#version 300 es\nprecision highp float;\nprecision highp int;\nuniform vec3 iResolution;\nuniform float iTime;\nuniform vec4 iMouse;\nout vec4 shadertoy_out;\n{code}\nvoid main() {{ mainImage(shadertoy_out, gl_FragCoord.xy); }}\n"
-            ),
-            false,
-        ),
-        Target::Glsl450 => glslang(code, true),
-        _ => glslang(code, false),
+        Target::Shadertoy => glslang::validate("frag", &glslang::shadertoy_host(code), false),
+        Target::Glsl450 => glslang::validate("frag", code, true),
+        _ => glslang::validate("frag", code, false),
     };
     if let Err(e) = checked {
         panic!("{}: glslangValidator rejects it:\n{e}", target.name());

@@ -5,6 +5,8 @@
 #[path = "../../sdfc-render/tests/common/scenes.rs"]
 mod scenes;
 
+mod glslang;
+
 use scenes::{ROOT, scenes};
 use sdfc_codegen::{Stage, Target};
 
@@ -48,41 +50,6 @@ fn shader_snapshots() {
     }
 }
 
-/// glslangValidator must be present wherever the tests run (CI installs glslang-tools); a
-/// missing validator fails rather than silently skipping the dialect checks.
-fn glslang(stage: &str, source: &str, vulkan: bool) -> Result<(), String> {
-    let dir = std::env::temp_dir().join(format!("sdfc-glslang-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(format!("shader.{stage}"));
-    std::fs::write(&path, source).unwrap();
-    let mut cmd = std::process::Command::new("glslangValidator");
-    if vulkan {
-        // GLSL 4.50 targets Vulkan: compile to SPIR-V as a Vulkan driver would.
-        cmd.arg("-V")
-            .arg("-o")
-            .arg(dir.join(format!("shader.{stage}.spv")));
-    }
-    let out = cmd.arg(&path).output().map_err(|e| {
-        format!("glslangValidator could not run ({e}); install Debian's glslang-tools")
-    })?;
-    if out.status.success() {
-        Ok(())
-    } else {
-        Err(format!(
-            "{}{}",
-            String::from_utf8_lossy(&out.stdout),
-            String::from_utf8_lossy(&out.stderr)
-        ))
-    }
-}
-
-/// Shadertoy's own wrapper around mainImage, as WebGL2 compiles it.
-fn shadertoy_host(code: &str) -> String {
-    format!(
-        "#version 300 es\nprecision highp float;\nprecision highp int;\nuniform vec3 iResolution;\nuniform float iTime;\nuniform vec4 iMouse;\nout vec4 shadertoy_out;\n{code}\nvoid main() {{ mainImage(shadertoy_out, gl_FragCoord.xy); }}\n"
-    )
-}
-
 #[test]
 fn glsl_dialects_pass_glslang_validator() {
     let mut all = scenes();
@@ -97,11 +64,11 @@ fn glsl_dialects_pass_glslang_validator() {
             ] {
                 let code = compile_with(&scene, target, Stage::Fragment, accel);
                 let code = if target == Target::Shadertoy {
-                    shadertoy_host(&code)
+                    glslang::shadertoy_host(&code)
                 } else {
                     code
                 };
-                if let Err(e) = glslang("frag", &code, target == Target::Glsl450) {
+                if let Err(e) = glslang::validate("frag", &code, target == Target::Glsl450) {
                     panic!("{scene} {} {accel:?}: {e}", target.name());
                 }
             }
@@ -109,7 +76,7 @@ fn glsl_dialects_pass_glslang_validator() {
     }
     for target in [Target::Glsl450, Target::Glsl330, Target::Glsl300es] {
         let code = compile("scenes/task1.ron", target, Stage::Vertex);
-        if let Err(e) = glslang("vert", &code, target == Target::Glsl450) {
+        if let Err(e) = glslang::validate("vert", &code, target == Target::Glsl450) {
             panic!("vertex {}: {e}", target.name());
         }
     }
