@@ -52,10 +52,6 @@ for n in 100; do
     timeout 60 $B bench scenes/bench/spheres_$n.ron $a --width 1920 --height 1080 --frames 10
   done
 done
-# The flat union of 1,000 spheres: how long the driver takes to build it, if at all (on the
-# H200, 58 s and then a lost device).
-s=$(date +%s); timeout 90 $B bench scenes/bench/spheres_1000.ron $FLAT --width 1920 --height 1080 --frames 5
-echo "{\"spheres_1000_flat_seconds\":$(( $(date +%s) - s ))}"
 } > $OUT/scaling.jsonl 2>> $OUT/err.txt
 # The baked grid against the flat union (issue 13, item 4), both passes, with each run's
 # wall time (compile, grid, pipeline and frames).
@@ -80,4 +76,10 @@ grid_run "crowd_400 flat compute" scenes/bench/crowd_400.ron $FLAT
 } > $OUT/grid.jsonl
 # The run-to-run spread: the task table again.
 SDFC=$B timeout 240 sh docs/performance.sh 1920 1080 30 >> $OUT/tasks.md 2>> $OUT/err.txt
+# Last, as it may lose the device: the flat union of 1,000 spheres, how long the driver takes
+# to build it, if at all (on the H200, 58 s and then a lost device).
+{
+s=$(date +%s); timeout 90 $B bench scenes/bench/spheres_1000.ron $FLAT --width 1920 --height 1080 --frames 5
+echo "{\"spheres_1000_flat_seconds\":$(( $(date +%s) - s ))}"
+} >> $OUT/scaling.jsonl 2>> $OUT/err.txt
 echo done

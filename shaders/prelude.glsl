@@ -885,6 +885,27 @@ vec2 box_span(vec3 ro, vec3 rd, vec3 lo, vec3 hi) {
     return span;
 }
 
+// @item box_floor
+/// The least excess over the box lo..hi of ro + t' rd, divided by t', for t' in t..end.
+/// Each side's excess, a + s t', gives a / t' + s, monotonic in t', so its least value is at
+/// t or end; the excess is the largest side's.
+float box_floor(vec3 ro, vec3 rd, float t, float end, vec3 lo, vec3 hi) {
+    vec3 a = lo - ro;
+    vec3 b = ro - hi;
+    float it = 1.0 / t;
+    float ie = 1.0 / end;
+    vec3 near = max(min(a * it, a * ie) - rd, min(b * it, b * ie) + rd);
+    return max(near.x, max(near.y, near.z));
+}
+
+// @item plane_floor
+/// The lesser of f and the least value of the plane's field dot(p, n) - d divided by t',
+/// for t' in t..end.
+float plane_floor(float f, vec3 ro, vec3 rd, float t, float end, vec3 n, float d) {
+    float a = dot(ro, n) - d;
+    return min(f, min(a * (1.0 / t), a * (1.0 / end)) + dot(rd, n));
+}
+
 // @item empty_span
 /// The span of a ray that meets nothing to march.
 vec2 empty_span() {
@@ -1110,7 +1131,8 @@ const int SHADOW_SOFT_IMPROVED = 2;
 /// With SHADOW_EXIT (the fast lights), planes block the light, a soft shadow stops once
 /// fully dark, and a hard one stops where it leaves the scene's bound, beyond which nothing
 /// blocks the light. A soft one does not stop there: passing beside the bound, k * h / t
-/// still falls, and that is the penumbra.
+/// still falls, and that is the penumbra. It stops where scene_floor shows that no later
+/// sample can lower it, which leaves its value as it was.
 float shadow_ray(vec3 ro, vec3 rd, float maxt, float k, int kind) {
     float end = maxt;
     if (SHADOW_EXIT) {
@@ -1149,6 +1171,15 @@ float shadow_ray(vec3 ro, vec3 rd, float maxt, float k, int kind) {
         }
         if (SHADOW_EXIT && res < SHADOW_DARK) {
             return 0.0;
+        }
+        if (SHADOW_EXIT && kind != SHADOW_HARD) {
+            // No later sample can lower res: each is at least k * f (the 2018 estimate at
+            // least 1 / sqrt(2) of that), and far enough not to hit.
+            float f = scene_floor(ro, rd, t, end);
+            float share = kind == SHADOW_SOFT ? 1.0 : 0.70710677;
+            if (k * share * f >= res && f * t >= HIT_EPSILON) {
+                break;
+            }
         }
         t = t + h;
     }

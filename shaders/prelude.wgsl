@@ -883,6 +883,27 @@ fn box_span(ro: vec3<f32>, rd: vec3<f32>, lo: vec3<f32>, hi: vec3<f32>) -> vec2<
     return span;
 }
 
+// @item box_floor
+/// The least excess over the box lo..hi of ro + t' rd, divided by t', for t' in t..end.
+/// Each side's excess, a + s t', gives a / t' + s, monotonic in t', so its least value is at
+/// t or end; the excess is the largest side's.
+fn box_floor(ro: vec3<f32>, rd: vec3<f32>, t: f32, end: f32, lo: vec3<f32>, hi: vec3<f32>) -> f32 {
+    let a = lo - ro;
+    let b = ro - hi;
+    let it = 1.0 / t;
+    let ie = 1.0 / end;
+    let near = max(min(a * it, a * ie) - rd, min(b * it, b * ie) + rd);
+    return max(near.x, max(near.y, near.z));
+}
+
+// @item plane_floor
+/// The lesser of f and the least value of the plane's field dot(p, n) - d divided by t',
+/// for t' in t..end.
+fn plane_floor(f: f32, ro: vec3<f32>, rd: vec3<f32>, t: f32, end: f32, n: vec3<f32>, d: f32) -> f32 {
+    let a = dot(ro, n) - d;
+    return min(f, min(a * (1.0 / t), a * (1.0 / end)) + dot(rd, n));
+}
+
 // @item empty_span
 /// The span of a ray that meets nothing to march.
 fn empty_span() -> vec2<f32> {
@@ -1108,7 +1129,8 @@ const SHADOW_SOFT_IMPROVED: i32 = 2;
 /// With SHADOW_EXIT (the fast lights), planes block the light, a soft shadow stops once
 /// fully dark, and a hard one stops where it leaves the scene's bound, beyond which nothing
 /// blocks the light. A soft one does not stop there: passing beside the bound, k * h / t
-/// still falls, and that is the penumbra.
+/// still falls, and that is the penumbra. It stops where scene_floor shows that no later
+/// sample can lower it, which leaves its value as it was.
 fn shadow_ray(ro: vec3<f32>, rd: vec3<f32>, maxt: f32, k: f32, kind: i32) -> f32 {
     var end = maxt;
     if (SHADOW_EXIT) {
@@ -1147,6 +1169,15 @@ fn shadow_ray(ro: vec3<f32>, rd: vec3<f32>, maxt: f32, k: f32, kind: i32) -> f32
         }
         if (SHADOW_EXIT && res < SHADOW_DARK) {
             return 0.0;
+        }
+        if (SHADOW_EXIT && kind != SHADOW_HARD) {
+            // No later sample can lower res: each is at least k * f (the 2018 estimate at
+            // least 1 / sqrt(2) of that), and far enough not to hit.
+            let f = scene_floor(ro, rd, t, end);
+            let share = select(0.70710677, 1.0, kind == SHADOW_SOFT);
+            if (k * share * f >= res && f * t >= HIT_EPSILON) {
+                break;
+            }
         }
         t = t + h;
     }

@@ -1,12 +1,15 @@
 //! Conservative axis-aligned bounding boxes per node, for every time.
 
 mod edges;
+mod floor;
 
 use crate::edges::Blend;
 use crate::expr::{E, ExprPool, V3};
 use crate::node::{Graph, N, Node};
 
 mod plane;
+
+pub use floor::{Floor, Floors};
 
 /// An axis-aligned box; infinite ends mean unbounded.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -46,6 +46,12 @@ pub struct Program {
     /// The baked grids that large unions of instances are evaluated through when
     /// `accel.grid` is on, each with the union node it stands for.
     pub grids: Vec<(N, crate::grid::Grid)>,
+    /// The box the field, its root `planes` aside, never comes nearer than (empty where
+    /// nothing else is left): outside it the field is at least the box's excess
+    /// ([`crate::bounds::Floors`]). Soft shadow rays stop once no later sample can darken
+    /// them; `None` where some part of the field may come nearer, or `accel.shadow_exit`
+    /// is off.
+    pub floor: Option<crate::bounds::Aabb>,
 }
 
 impl Program {
@@ -74,8 +80,14 @@ impl Program {
     /// The box rays are clipped to: the scene's bound grown by a margin for rounding, with
     /// infinite sides at ±1e18 (far beyond any march, and finite for every shader compiler).
     pub fn clip_box(&self) -> ([f32; 3], [f32; 3]) {
+        self.shader_box(&self.clip)
+    }
+
+    /// `b` grown by a margin for rounding, with infinite sides at ±1e18 (far beyond any
+    /// march, and finite for every shader compiler).
+    fn shader_box(&self, b: &crate::bounds::Aabb) -> ([f32; 3], [f32; 3]) {
         let size = (0..3)
-            .map(|i| self.clip.hi[i] - self.clip.lo[i])
+            .map(|i| b.hi[i] - b.lo[i])
             .filter(|v| v.is_finite())
             .fold(0.0f32, f32::max);
         let margin = 2.0 * self.settings.epsilon + 1e-4 * size;
@@ -87,9 +99,23 @@ impl Program {
             }
         };
         (
-            self.clip.lo.map(|v| side(v, -margin)),
-            self.clip.hi.map(|v| side(v, margin)),
+            b.lo.map(|v| side(v, -margin)),
+            b.hi.map(|v| side(v, margin)),
         )
+    }
+
+    /// The floor box as the shaders take it (grown and capped like the clip box); `None`
+    /// where there is no floor or it is infinite on every side (it could never stop a ray),
+    /// `Some(None)` where nothing but planes is left.
+    pub fn floor_box(&self) -> Option<Option<([f32; 3], [f32; 3])>> {
+        let f = self.floor?;
+        if f.lo == [f32::INFINITY; 3] && f.hi == [f32::NEG_INFINITY; 3] {
+            return Some(None);
+        }
+        if f.lo.iter().chain(f.hi.iter()).all(|v| v.is_infinite()) {
+            return None;
+        }
+        Some(Some(self.shader_box(&f)))
     }
 }
 

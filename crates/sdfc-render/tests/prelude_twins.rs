@@ -1314,6 +1314,98 @@ fn base_twins() -> Vec<Twin> {
             tol: FLOAT,
         },
         Twin {
+            item: "box_floor",
+            gpu: "o1(box_floor(v3(0), v3(3), f(6), f(7), v3(8), v3(11)))",
+            cpu: |a| {
+                vec![cpu::box_floor(
+                    v3(a, 0),
+                    v3(a, 3),
+                    a[6],
+                    a[7],
+                    v3(a, 8),
+                    v3(a, 11),
+                )]
+            },
+            cases: [
+                // Leaving the box from inside (early and late on the ray), passing beside it,
+                // heading for it from far off, parallel to a face, and an unbounded side.
+                ([0.0, 0.0, 0.0], [0.0, 1.0, 0.0], 0.1, 20.0, [1.0, 1.0, 1.0]),
+                ([0.0, 0.0, 0.0], [0.0, 1.0, 0.0], 5.0, 20.0, [1.0, 1.0, 1.0]),
+                (
+                    [3.0, -2.0, 0.0],
+                    [0.0, 0.8, 0.6],
+                    0.5,
+                    15.0,
+                    [1.0, 1.0, 1.0],
+                ),
+                (
+                    [10.0, 0.0, 0.0],
+                    [-0.6, 0.8, 0.0],
+                    0.02,
+                    14.0,
+                    [4.0, 4.0, 1.0],
+                ),
+                ([0.0, 3.0, 0.0], [1.0, 0.0, 0.0], 1.0, 30.0, [1.0, 1.0, 1.0]),
+                (
+                    [2.0, 9.0, -3.0],
+                    [0.48, 0.6, 0.64],
+                    0.3,
+                    40.0,
+                    [1e18, 3.5, 1e18],
+                ),
+            ]
+            .into_iter()
+            .map(|(ro, rd, t, end, h)| {
+                let lo = h.map(|v: f32| -v);
+                [
+                    ro.to_vec(),
+                    rd.to_vec(),
+                    vec![t, end],
+                    lo.to_vec(),
+                    h.to_vec(),
+                ]
+                .concat()
+            })
+            .collect(),
+            tol: FLOAT,
+        },
+        Twin {
+            item: "plane_floor",
+            gpu: "o1(plane_floor(f(0), v3(1), v3(4), f(7), f(8), v3(9), f(12)))",
+            cpu: |a| {
+                vec![cpu::plane_floor(
+                    a[0],
+                    v3(a, 1),
+                    v3(a, 4),
+                    a[7],
+                    a[8],
+                    v3(a, 9),
+                    a[12],
+                )]
+            },
+            cases: [
+                // Rising from the plane, rising from below it, sinking towards it, along
+                // it, and a running floor already lower.
+                (1e30, [0.0, -1.0, 0.0], [0.0, 0.8, 0.6], 0.05, 20.0),
+                (1e30, [0.0, -3.0, 0.0], [0.6, 0.8, 0.0], 0.5, 12.0),
+                (1e30, [0.0, 4.0, 0.0], [0.0, -0.6, 0.8], 0.2, 5.0),
+                (1e30, [1.0, 2.0, 3.0], [1.0, 0.0, 0.0], 1.0, 9.0),
+                (0.01, [0.0, -1.0, 0.0], [0.0, 1.0, 0.0], 0.1, 20.0),
+            ]
+            .into_iter()
+            .map(|(f, ro, rd, t, end)| {
+                [
+                    vec![f],
+                    ro.to_vec(),
+                    rd.to_vec(),
+                    vec![t, end, 0.0, 1.0, 0.0, -1.0],
+                ]
+                .concat()
+            })
+            .collect(),
+            tol: FLOAT,
+        },
+        Twin {
             item: "plane_hit",
             gpu: "o1(plane_hit(f(0), v3(1), v3(4), v3(7), f(10)))",
             cpu: |a| {

@@ -251,6 +251,18 @@ proptest! {
             prop_assert!((v - u).abs() <= 1e-3 * (1.0 + v.abs()), "folding changed {v} to {u}: {src}");
             prop_assert!(a >= v - 1e-4 * (1.0 + v.abs()) && (a < 0.0) == (v < 0.0), "hierarchy {a} vs flat {v}: {src}");
         }
+        // Outside its floor box the field is at least the box's excess (or a root plane's
+        // value), which the soft shadow rays' exit relies on: near and far from the scene.
+        if let Some(b) = flat.floor {
+            for q in pts.iter().flat_map(|&q| [q, q * 5.0]) {
+                let excess = (0..3).map(|i| (b.lo[i] - q[i]).max(q[i] - b.hi[i])).fold(f32::NEG_INFINITY, f32::max);
+                if excess > 0.0 {
+                    let least = flat.planes.iter().fold(excess, |e, &(n, d)| e.min(Vec3::from(n).dot(q) - d));
+                    let v = h.distance(q);
+                    prop_assert!(v >= least - 1e-4 * (1.0 + least.abs()), "field {v} below the floor's {least} at {q}: {src}");
+                }
+            }
+        }
     }
 }
 

@@ -34,6 +34,8 @@ struct Term {
     facing: f32,
     /// What a shadow ray of `mode` lets through (0 dark, 1 lit).
     lit: f32,
+    /// The steps it took.
+    steps: u32,
 }
 
 /// The shadow term of the first light (a point light) with shadow `mode`, at every pixel of
@@ -62,9 +64,9 @@ fn shadow_terms(program: &Program, mode: Shadow, width: u32, height: u32) -> Vec
             let to = Vec3::from(position) - p;
             let l = to.normalize();
             let facing = n.dot(l);
-            (facing > 0.0).then(|| Term {
-                facing,
-                lit: r.shadow(mode, p + n * bias, l, to.length()).0,
+            (facing > 0.0).then(|| {
+                let (lit, steps) = r.shadow(mode, p + n * bias, l, to.length());
+                Term { facing, lit, steps }
             })
         })
         .collect()
@@ -264,5 +266,40 @@ fn a_ray_passing_beside_the_bound_keeps_its_penumbra() {
             (a - b).abs() < 1e-4,
             "improved {improved}: naive {a}, accelerated {b}"
         );
+    }
+}
+
+/// The floor exit stops soft shadow rays once no later sample can darken them, and so
+/// changes no shadow term: both soft kinds give every pixel of the tick's shadowed tasks and
+/// the repros exactly the light of the ray that marches on, in fewer steps.
+#[test]
+fn the_floor_exit_changes_no_shadow_term_and_saves_steps() {
+    for scene in ["scenes/task5.ron", "scenes/task6.ron", JAGGED, BLACK_SPOT] {
+        let with = program(scene, Accel::default());
+        assert!(with.floor.is_some(), "{scene} has no floor");
+        let mut without = with.clone();
+        without.floor = None;
+        let Shadow::Soft { k, .. } = light_shadow(&with) else {
+            panic!("{scene} casts no soft shadow");
+        };
+        for improved in [false, true] {
+            let mode = Shadow::Soft { k, improved };
+            let (a, b) = (
+                shadow_terms(&with, mode, 96, 54),
+                shadow_terms(&without, mode, 96, 54),
+            );
+            let (mut fewer, mut all) = (0, 0);
+            for (i, (a, b)) in a.iter().zip(&b).enumerate() {
+                let (Some(a), Some(b)) = (a, b) else { continue };
+                assert_eq!(a.lit, b.lit, "{scene}, {mode:?}: pixel {i}");
+                assert!(
+                    a.steps <= b.steps,
+                    "{scene}, {mode:?}: pixel {i} took more steps"
+                );
+                (fewer, all) = (fewer + a.steps, all + b.steps);
+            }
+            eprintln!("{scene}, {mode:?}: {fewer} of {all} steps");
+            assert!(fewer < all, "{scene}, {mode:?}: the exit saved no step");
+        }
     }
 }

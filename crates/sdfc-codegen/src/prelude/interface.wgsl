@@ -38,6 +38,10 @@ fn scene_planes(ro: vec3<f32>, rd: vec3<f32>) -> f32 {
     return 0.0;
 }
 
+fn scene_floor(ro: vec3<f32>, rd: vec3<f32>, t: f32, end: f32) -> f32 {
+    return 0.0;
+}
+
 fn scene_lights(p: vec3<f32>, n: vec3<f32>, v: vec3<f32>, s: Sample) -> vec3<f32> {
     return vec3<f32>(0.0);
 }

@@ -178,6 +178,10 @@ names! {
     Sky = "sky",
     /// The part of a ray inside a box.
     BoxSpan = "box_span",
+    /// The least field over distance along a ray beyond a floor box.
+    BoxFloor = "box_floor",
+    /// The lesser of a running floor and a plane's.
+    PlaneFloor = "plane_floor",
     /// The span of a scene with no bound.
     EmptySpan = "empty_span",
     /// The nearer of a running hit and a plane's hit.

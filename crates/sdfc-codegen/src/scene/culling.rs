@@ -188,3 +188,54 @@ pub fn planes_function(cx: &Ctx) -> Function {
         body,
     }
 }
+
+/// `scene_floor(ro, rd, t, end)`: the least `h / t'` the field can give a shadow-ray sample
+/// at `t'` in `t..end`, from the program's floor box and its planes (`Program::floor`).
+pub fn floor_function(cx: &Ctx) -> Function {
+    let args = || ["ro", "rd", "t", "end"].map(Ex::var).to_vec();
+    let (body, doc) = match cx.p.floor_box() {
+        None => (
+            vec![St::Return(Ex::F(-1.0))],
+            "Never: some part of the scene's field may come nearer than any box (-1).",
+        ),
+        Some(b) => {
+            let first = match b {
+                Some((lo, hi)) => {
+                    Ex::prelude(Name::BoxFloor, [args(), vec![lit3(lo), lit3(hi)]].concat())
+                }
+                None => Ex::F(FAR),
+            };
+            let mut body = vec![St::Var {
+                name: "f".into(),
+                ty: Ty::F32,
+                value: first,
+            }];
+            for &(n, d) in &cx.p.planes {
+                body.push(St::Assign {
+                    name: "f".into(),
+                    value: Ex::prelude(
+                        Name::PlaneFloor,
+                        [vec![Ex::var("f")], args(), vec![lit3(n), Ex::F(d)]].concat(),
+                    ),
+                });
+            }
+            body.push(St::Return(Ex::var("f")));
+            (
+                body,
+                "The least field over distance any shadow-ray sample from t to end can see: the scene is never nearer than its floor box, and its planes are linear.",
+            )
+        }
+    };
+    Function {
+        doc: vec![doc.into()],
+        name: "scene_floor".into(),
+        params: vec![
+            ("ro".into(), Ty::Vec3),
+            ("rd".into(), Ty::Vec3),
+            ("t".into(), Ty::F32),
+            ("end".into(), Ty::F32),
+        ],
+        ret: Ty::F32,
+        body,
+    }
+}

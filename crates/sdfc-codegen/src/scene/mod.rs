@@ -65,6 +65,9 @@ pub fn generate(p: &Program, counted: bool, grids: bool) -> SceneCode {
         d.module.push(culling::span_function(&cx));
         d.module.push(culling::planes_function(&cx));
     }
+    if constants::casts_shadows(p) {
+        d.module.push(culling::floor_function(&cx));
+    }
     let mut surfaces = Surfaces::new(d);
     let sample = surfaces.sample_function();
     let used = std::mem::take(&mut surfaces.used);

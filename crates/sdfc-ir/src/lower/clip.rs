@@ -2,31 +2,17 @@
 //! is bounded by one box.
 
 use crate::bounds::{Aabb, Bounds};
-use crate::node::Node;
+use crate::node::{N, Node};
 use crate::program::Program;
 
 /// Splits the root union into its constant planes and the bound of everything else.
 pub(super) fn apply(program: &mut Program) {
-    let children = match program.graph.node(program.root) {
-        Node::Union(c) => c.clone(),
-        _ => vec![program.root],
-    };
+    let children = root_children(program);
     let mut bounds = Bounds::new(&program.graph, &program.pool);
     let mut rest: Option<Aabb> = None;
     for c in children {
-        let mut n = c;
-        while let Node::Paint { child, .. } | Node::Def { child, .. } = program.graph.node(n) {
-            n = *child;
-        }
-        if let Node::Plane { n: normal, d } = program.graph.node(n)
-            && let (Some(x), Some(y), Some(z), Some(d)) = (
-                program.pool.known(normal[0]),
-                program.pool.known(normal[1]),
-                program.pool.known(normal[2]),
-                program.pool.known(*d),
-            )
-        {
-            program.planes.push(([x, y, z], d));
+        if let Some(plane) = constant_plane(program, c) {
+            program.planes.push(plane);
             continue;
         }
         let b = bounds.of(c);
@@ -36,4 +22,29 @@ pub(super) fn apply(program: &mut Program) {
         lo: [f32::INFINITY; 3],
         hi: [f32::NEG_INFINITY; 3],
     });
+}
+
+/// The root union's children, or the root alone.
+pub(super) fn root_children(program: &Program) -> Vec<N> {
+    match program.graph.node(program.root) {
+        Node::Union(c) => c.clone(),
+        _ => vec![program.root],
+    }
+}
+
+/// `(n, d)` where `c` is the plane `dot(p, n) = d`, every parameter constant, under
+/// materials and definitions.
+pub(super) fn constant_plane(program: &Program, c: N) -> Option<([f32; 3], f32)> {
+    let mut n = c;
+    while let Node::Paint { child, .. } | Node::Def { child, .. } = program.graph.node(n) {
+        n = *child;
+    }
+    let Node::Plane { n: normal, d } = program.graph.node(n) else {
+        return None;
+    };
+    let known = |e| program.pool.known(e);
+    Some((
+        [known(normal[0])?, known(normal[1])?, known(normal[2])?],
+        known(*d)?,
+    ))
 }

@@ -9,6 +9,7 @@ mod camera;
 mod clip;
 mod edges;
 mod finish;
+mod floor;
 mod grids;
 mod lights;
 mod material;
@@ -83,6 +84,9 @@ pub fn lower(
     }
     if options.accel.grid {
         grids::apply(&mut program);
+    }
+    if options.accel.shadow_exit {
+        floor::apply(&mut program);
     }
     Ok(program)
 }
@@ -239,6 +243,7 @@ impl Lowerer<'_> {
             clip: Aabb::infinite(),
             planes: vec![],
             grids: vec![],
+            floor: None,
         })
     }
 }

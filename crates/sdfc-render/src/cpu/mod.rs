@@ -5,6 +5,8 @@
 pub mod finish;
 pub mod sky;
 
+use std::f32::consts::FRAC_1_SQRT_2;
+
 use glam::{Vec2, Vec3};
 use rayon::prelude::*;
 use sdfc_ir::eval::{Frame, Surface};
@@ -47,6 +49,8 @@ pub struct Renderer<'a> {
     k: MarchConstants,
     /// `Program::span_box`, read by every ray and shadow ray.
     span_box: Option<([f32; 3], [f32; 3])>,
+    /// `Program::floor_box`, read by every soft shadow ray.
+    floor_box: Option<Option<([f32; 3], [f32; 3])>>,
 }
 
 impl<'a> Renderer<'a> {
@@ -57,6 +61,7 @@ impl<'a> Renderer<'a> {
             frame: Frame::new(program, time),
             k: program.march_constants(),
             span_box: program.span_box(),
+            floor_box: program.floor_box(),
         }
     }
 
@@ -112,6 +117,22 @@ impl<'a> Renderer<'a> {
             }
         }
         t
+    }
+
+    /// The prelude's `scene_floor`: the least `h / t'` the field can give any shadow-ray
+    /// sample at `t'` in `t..end` (-1 where the program has no floor).
+    pub fn floor(&self, ro: Vec3, rd: Vec3, t: f32, end: f32) -> f32 {
+        let Some(floor) = self.floor_box else {
+            return -1.0;
+        };
+        let mut f = match floor {
+            Some((lo, hi)) => box_floor(ro, rd, t, end, Vec3::from(lo), Vec3::from(hi)),
+            None => 1e30,
+        };
+        for &(n, d) in &self.program.planes {
+            f = plane_floor(f, ro, rd, t, end, Vec3::from(n), d);
+        }
+        f
     }
 
     /// The prelude's `march @fast`: clipped to the span and the planes, over-relaxed by the
@@ -242,6 +263,17 @@ impl<'a> Renderer<'a> {
             if exit && soft && res < sdfc_ir::SHADOW_DARK {
                 return (0.0, i + 1);
             }
+            if let Shadow::Soft { k, improved } = mode
+                && exit
+            {
+                // No later sample can lower res: each is at least floor * k (the improved
+                // estimate at least 1 / sqrt(2) of that), and far enough not to hit.
+                let f = self.floor(ro, rd, t, end);
+                let share = if improved { FRAC_1_SQRT_2 } else { 1.0 };
+                if k * share * f >= res && f * t >= eps {
+                    return (Self::shadow_value(mode, res), i + 1);
+                }
+            }
             t += h;
         }
         (Self::shadow_value(mode, res), self.k.shadow_steps)
@@ -364,6 +396,23 @@ pub fn box_span(ro: Vec3, rd: Vec3, lo: Vec3, hi: Vec3, max_distance: f32) -> (f
         }
     }
     span
+}
+
+/// The prelude's `box_floor`: the least excess over the box `lo..hi` of `ro + t' rd`,
+/// divided by `t'`, for `t'` in `t..end`. Each side's excess, `a + s t'`, gives `a / t' + s`,
+/// monotonic in `t'`, so its least value is at `t` or `end`; the excess is the largest side's.
+pub fn box_floor(ro: Vec3, rd: Vec3, t: f32, end: f32, lo: Vec3, hi: Vec3) -> f32 {
+    let (a, b) = (lo - ro, ro - hi);
+    let (it, ie) = (1.0 / t, 1.0 / end);
+    let near = ((a * it).min(a * ie) - rd).max((b * it).min(b * ie) + rd);
+    near.max_element()
+}
+
+/// The prelude's `plane_floor`: the lesser of `f` and the least value of the plane's field
+/// `dot(p, n) - d` divided by `t'`, for `t'` in `t..end`.
+pub fn plane_floor(f: f32, ro: Vec3, rd: Vec3, t: f32, end: f32, n: Vec3, d: f32) -> f32 {
+    let a = ro.dot(n) - d;
+    f.min((a * (1.0 / t)).min(a * (1.0 / end)) + rd.dot(n))
 }
 
 /// The prelude's `plane_hit`: the nearer of `t` and where the ray comes within
