@@ -21,38 +21,17 @@ if ! echo "$probe" | grep -qi nvidia; then
   probe=$($B bench scenes/task1.ron --width 64 --height 48 --frames 1 2>&1)
 fi
 echo "$probe" >> $OUT/probe.txt
+# Most wanted first, so that a run cut short by the device time left still brings them.
 SDFC=$B timeout 240 sh docs/performance.sh 1920 1080 30 > $OUT/tasks.md 2>> $OUT/err.txt
-# The old default set (no over-relaxation) side by side, then the fragment stage.
-ACCEL=clip,tetra,shadow SDFC=$B timeout 240 sh docs/performance.sh 1920 1080 30 >> $OUT/tasks.md 2>> $OUT/err.txt
-PASS=fragment SDFC=$B timeout 240 sh docs/performance.sh 1920 1080 30 >> $OUT/tasks.md 2>> $OUT/err.txt
-# Task 6's step blow-up: the pixel cone and over-relaxation against the default, both passes.
-for a in "clip,tetra,shadow,cone" "clip,relax,tetra,shadow" "clip,tetra,shadow"; do
-  for p in compute fragment; do
-    timeout 20 $B bench scenes/task6.ron --accel $a --pass $p --width 1920 --height 1080 --frames 30
+# The soft shadows' floor exit: the task 5 and 6 shaders before and after it, alternately
+# (.device/floor/taskN_{before,after}.wgsl, written by `sdfc compile` before and after).
+for i in 1 2; do
+  for f in .device/floor/*.wgsl; do
+    [ -f "$f" ] || continue
+    t=$(basename $f | cut -d_ -f1)
+    echo "{\"shader\":\"$f\",\"result\":$(timeout 20 $B bench scenes/$t.ron --shader $f --width 1920 --height 1080 --frames 30 2>>$OUT/err.txt | tail -1)}"
   done
-done > $OUT/task6.jsonl 2>> $OUT/err.txt
-# Where the time goes: each task's generated shader with one phase removed.
-for f in .device/phases/*.wgsl; do
-  t=$(basename $f | cut -d. -f1)
-  timeout 20 $B bench scenes/$t.ron --shader $f --width 1920 --height 1080 --frames 30
-done > $OUT/phases.jsonl 2>> $OUT/err.txt
-{
-for t in 0.5 1.3 2.0; do
-  for a in "" "--naive" "--shader benches/reference/appendix_c.wgsl"; do
-    timeout 30 $B bench scenes/appendix/twisted_torus.ron --time $t $a --width 1920 --height 1080 --frames 30
-  done
-done
-for a in "" "--naive" "--shader benches/reference/appendix_b.wgsl"; do
-  timeout 30 $B bench scenes/appendix/unicorn_horn.ron $a --width 1920 --height 1080 --frames 30
-done
-} > $OUT/appendix.jsonl 2>> $OUT/err.txt
-{
-for n in 100; do
-  for a in "" "--accel clip,relax,tetra,shadow,bounds" "--naive"; do
-    timeout 60 $B bench scenes/bench/spheres_$n.ron $a --width 1920 --height 1080 --frames 10
-  done
-done
-} > $OUT/scaling.jsonl 2>> $OUT/err.txt
+done > $OUT/floor.jsonl
 # The baked grid against the flat union (issue 13, item 4), both passes, with each run's
 # wall time (compile, grid, pipeline and frames).
 grid_run() { # label args...
@@ -74,8 +53,39 @@ for p in compute fragment; do
 done
 grid_run "crowd_400 flat compute" scenes/bench/crowd_400.ron $FLAT
 } > $OUT/grid.jsonl
+# Where the time goes: each task's generated shader with one phase removed.
+for f in .device/phases/*.wgsl; do
+  t=$(basename $f | cut -d. -f1)
+  timeout 20 $B bench scenes/$t.ron --shader $f --width 1920 --height 1080 --frames 30
+done > $OUT/phases.jsonl 2>> $OUT/err.txt
 # The run-to-run spread: the task table again.
 SDFC=$B timeout 240 sh docs/performance.sh 1920 1080 30 >> $OUT/tasks.md 2>> $OUT/err.txt
+# The old default set (no over-relaxation) side by side, then the fragment stage.
+ACCEL=clip,tetra,shadow SDFC=$B timeout 240 sh docs/performance.sh 1920 1080 30 >> $OUT/tasks.md 2>> $OUT/err.txt
+PASS=fragment SDFC=$B timeout 240 sh docs/performance.sh 1920 1080 30 >> $OUT/tasks.md 2>> $OUT/err.txt
+# Task 6's step blow-up: the pixel cone and over-relaxation against the default, both passes.
+for a in "clip,tetra,shadow,cone" "clip,relax,tetra,shadow" "clip,tetra,shadow"; do
+  for p in compute fragment; do
+    timeout 20 $B bench scenes/task6.ron --accel $a --pass $p --width 1920 --height 1080 --frames 30
+  done
+done > $OUT/task6.jsonl 2>> $OUT/err.txt
+{
+for t in 0.5 1.3 2.0; do
+  for a in "" "--naive" "--shader benches/reference/appendix_c.wgsl"; do
+    timeout 30 $B bench scenes/appendix/twisted_torus.ron --time $t $a --width 1920 --height 1080 --frames 30
+  done
+done
+for a in "" "--naive" "--shader benches/reference/appendix_b.wgsl"; do
+  timeout 30 $B bench scenes/appendix/unicorn_horn.ron $a --width 1920 --height 1080 --frames 30
+done
+} > $OUT/appendix.jsonl 2>> $OUT/err.txt
+{
+for n in 100; do
+  for a in "" "--accel clip,relax,tetra,shadow,bounds" "--naive"; do
+    timeout 60 $B bench scenes/bench/spheres_$n.ron $a --width 1920 --height 1080 --frames 10
+  done
+done
+} > $OUT/scaling.jsonl 2>> $OUT/err.txt
 # Last, as it may lose the device: the flat union of 1,000 spheres, how long the driver takes
 # to build it, if at all (on the H200, 58 s and then a lost device).
 {
