@@ -364,8 +364,7 @@ impl<'a> Bounds<'a> {
                 .reduce(|a, b| a.union(&b))
                 .unwrap_or(Aabb::infinite()),
             Node::SmoothUnion { k, children } => {
-                // The smooth minimum is at most k / 4 below the minimum.
-                let grow = self.hi(k) * 0.25;
+                let grow = smooth_dip(self.hi(k), children.len());
                 children
                     .iter()
                     .map(|&c| self.level(c, r + grow))
@@ -383,12 +382,12 @@ impl<'a> Bounds<'a> {
             Node::SmoothBlend {
                 op, k, children, ..
             } => match op {
-                // Every kind dips at most k / 4 below the minimum (at a = b), like the
-                // polynomial one; the smooth maximum is never below the maximum.
+                // Every kind dips at most k / 4 below the minimum per fold (at a = b), like
+                // the polynomial one; the smooth maximum is never below the maximum.
                 Blend::Union => children
                     .iter()
                     .map(|&c| {
-                        let grow = self.hi(k) * 0.25;
+                        let grow = smooth_dip(self.hi(k), children.len());
                         self.level(c, r + grow)
                     })
                     .reduce(|a, b| a.union(&b))
@@ -698,6 +697,13 @@ fn mirrored(pool: &ExprPool, n: V3, d: E, c: &Aabb) -> Aabb {
         }
     }
     out
+}
+
+/// How far a smooth union of `n` children with radius `k` can dip below their minimum: each
+/// of its `n - 1` left folds dips at most `k / 4` below the minimum of what it folds, the
+/// running value included, so the dips add up.
+pub fn smooth_dip(k: f32, n: usize) -> f32 {
+    0.25 * k * n.saturating_sub(1) as f32
 }
 
 const IDENTITY: [f32; 9] = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];

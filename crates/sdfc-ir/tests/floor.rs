@@ -92,6 +92,11 @@ fn exact_shapes_and_what_keeps_them_exact_have_floors() {
             "SmoothUnion(k: 1, children: [Sphere(radius: 1), Translate(by: (2, 0, 0), child: Sphere(radius: 1))])",
             ([-1.25, -1.25, -1.25], [3.25, 1.25, 1.25]),
         ),
+        // Three children fold twice: each fold may dip k / 4 below the running value.
+        (
+            "SmoothUnion(k: 1, children: [Sphere(radius: 1), Translate(by: (0, 0.001, 0), child: Sphere(radius: 1)), Translate(by: (0, 0.002, 0), child: Sphere(radius: 1))])",
+            ([-1.5, -1.5, -1.5], [1.5, 1.502, 1.5]),
+        ),
         // The maximum is at least both: the boxes' overlap.
         (
             "Intersection([Sphere(radius: 2), Box(half_size: (1, 1, 5))])",
@@ -138,6 +143,8 @@ fn turns_moving_shapes_and_corrected_warps_keep_a_floor() {
         "MirrorPlane(normal: (1, 1, 0), offset: 1, child: Sphere(radius: 1))",
         "RepeatLimited(period: (3, 0, 0), count: (4, 1, 1), child: Sphere(radius: 1))",
         "SmoothIntersection(k: 0.5, children: [Sphere(radius: 2), Box(half_size: 1.5)])",
+        "SmoothUnion(k: 1, kind: Cubic, children: [Sphere(radius: 1), Translate(by: (0.01, 0, 0), child: Sphere(radius: 1)), Translate(by: (0.02, 0, 0), child: Sphere(radius: 1)), Translate(by: (0.03, 0, 0), child: Sphere(radius: 1))])",
+        "SmoothUnion(k: 1, kind: Exp, children: [Sphere(radius: 1), Translate(by: (0.01, 0, 0), child: Sphere(radius: 1)), Translate(by: (0.02, 0, 0), child: Sphere(radius: 1))])",
         "Extrude(half_height: 1, child: Circle(radius: 2))",
         "Extrude(half_height: 0.5, child: Difference([Rect(half_size: (2, 1)), Circle(radius: 0.5)]))",
         "Extrude(half_height: 0.5, child: Rotate(axis: (0, 0, 1), degrees: 30, child: Rect(half_size: (2, 1))))",
@@ -173,7 +180,7 @@ fn fields_that_may_come_nearer_than_the_distance_have_none() {
 fn every_scene_in_scenes_keeps_its_floor() {
     let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes");
     let mut stack = vec![std::path::PathBuf::from(root)];
-    let mut seen = 0;
+    let (mut seen, mut floors) = (0, vec![]);
     while let Some(dir) = stack.pop() {
         for entry in std::fs::read_dir(&dir).unwrap() {
             let path = entry.unwrap().path();
@@ -192,8 +199,22 @@ fn every_scene_in_scenes_keeps_its_floor() {
                 let p = sdfc_ir::compile(&loaded).unwrap();
                 holds(&p, &name);
                 seen += 1;
+                if p.floor.is_some() {
+                    floors.push(name.rsplit('/').next().unwrap_or_default().to_string());
+                }
             }
         }
     }
     assert!(seen > 20, "only {seen} scenes");
+    // The tick's shadowed tasks have floors, and so do most scenes.
+    for t in ["task5.ron", "task6.ron"] {
+        assert!(
+            floors.iter().any(|f| f == t),
+            "{t} has no floor: {floors:?}"
+        );
+    }
+    assert!(
+        floors.len() * 3 >= seen * 2,
+        "only {floors:?} of {seen} have floors"
+    );
 }

@@ -130,6 +130,11 @@ fn scene_node() -> impl Strategy<Value = String> {
             (inner.clone(), inner.clone()).prop_map(|(a, b)| format!("Difference([{a}, {b}])")),
             (pos(), inner.clone(), inner.clone())
                 .prop_map(|(k, a, b)| format!("SmoothUnion(k: {}, children: [{a}, {b}])", k * 0.5)),
+            // Three children fold twice, and each fold may dip below the running value.
+            (pos(), inner.clone(), inner.clone(), inner.clone()).prop_map(|(k, a, b, c)| format!(
+                "SmoothUnion(k: {}, children: [{a}, {b}, {c}])",
+                k * 0.5
+            )),
             (pos(), inner.clone(), inner.clone()).prop_map(|(k, a, b)| format!(
                 "SmoothIntersection(k: {}, children: [{a}, {b}])",
                 k * 0.5

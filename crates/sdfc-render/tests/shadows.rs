@@ -303,3 +303,44 @@ fn the_floor_exit_changes_no_shadow_term_and_saves_steps() {
         }
     }
 }
+
+/// `box_floor` and `plane_floor` are at most the least excess (or plane value) over distance
+/// at any point of the rest of the ray, sampled densely, for random rays and boxes.
+#[test]
+fn the_floors_are_the_least_over_the_rest_of_the_ray() {
+    use sdfc_render::cpu::{box_floor, plane_floor};
+    let mut seed = 0x2545_f491_u64;
+    let mut next = || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((seed >> 33) as f32 / (1u64 << 31) as f32) * 2.0 - 1.0
+    };
+    for _ in 0..2000 {
+        let ro = Vec3::new(next(), next(), next()) * 8.0;
+        let rd = Vec3::new(next(), next(), next()).normalize_or(Vec3::Y);
+        let (c, h) = (
+            Vec3::new(next(), next(), next()) * 3.0,
+            Vec3::new(next(), next(), next()).abs() * 3.0 + 0.1,
+        );
+        let (t, end) = (0.01 + next().abs() * 5.0, 6.0 + next().abs() * 30.0);
+        let n = Vec3::new(next(), next(), next()).normalize_or(Vec3::Y);
+        let d = next() * 4.0;
+        let f = box_floor(ro, rd, t, end, c - h, c + h);
+        let g = plane_floor(1e30, ro, rd, t, end, n, d);
+        for i in 0..=400 {
+            let s = t + (end - t) * i as f32 / 400.0;
+            let p = ro + rd * s;
+            let excess = ((c - h) - p).max(p - (c + h)).max_element();
+            assert!(
+                f <= excess / s + 1e-5,
+                "box {c} ± {h}, ray {ro} + t {rd}, t' {s}: floor {f} above {}",
+                excess / s
+            );
+            assert!(
+                g <= (n.dot(p) - d) / s + 1e-5,
+                "plane {n}, {d}, ray {ro} + t {rd}, t' {s}"
+            );
+        }
+    }
+}

@@ -11,7 +11,7 @@
 
 use std::collections::HashMap;
 
-use super::{Aabb, Bounds, INF, moving_rigid, rigid};
+use super::{Aabb, Bounds, INF, moving_rigid, rigid, smooth_dip};
 use crate::expr::ExprPool;
 use crate::grid::Grid;
 use crate::node::{Graph, N, Node};
@@ -196,12 +196,16 @@ impl<'a> Floors<'a> {
                 })
             }
             Node::Union(c) => self.union(n, &c, 0.0),
-            // Every smooth minimum dips at most k / 4 below the minimum (bounds.rs).
-            Node::SmoothUnion { k, children } => self.union(n, &children, 0.25 * hi(k)),
+            // Each fold of a smooth minimum dips k / 4 at most (bounds.rs).
+            Node::SmoothUnion { k, children } => {
+                self.union(n, &children, smooth_dip(hi(k), children.len()))
+            }
             Node::SmoothBlend {
                 op, k, children, ..
             } => match op {
-                crate::edges::Blend::Union => self.union(n, &children, 0.25 * hi(k)),
+                crate::edges::Blend::Union => {
+                    self.union(n, &children, smooth_dip(hi(k), children.len()))
+                }
                 crate::edges::Blend::Intersection => self.intersection(&children),
                 crate::edges::Blend::Difference => self.of(*children.first()?),
             },
