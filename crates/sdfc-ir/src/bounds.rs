@@ -31,6 +31,14 @@ impl Aabb {
         }
     }
 
+    /// Nothing: every side inside out, so a union with it is the other box.
+    pub fn empty() -> Self {
+        Aabb {
+            lo: [INF; 3],
+            hi: [-INF; 3],
+        }
+    }
+
     /// The box `-h..h`.
     pub fn centred(h: [f32; 3]) -> Self {
         Aabb {
@@ -322,13 +330,9 @@ impl<'a> Bounds<'a> {
                     }
                 }
                 let c = self.level(child, r);
-                if !c.is_finite() && m.iter().zip(IDENTITY).all(|(&e, i)| pool.known_is(e, i)) {
+                if !c.is_finite() && is_translation(pool, &m) {
                     // Translation of an unbounded child: shift the finite sides only.
-                    let t = t.map(|e| pool.range(e));
-                    return Aabb {
-                        lo: [0, 1, 2].map(|i| c.lo[i] - t[i].hi),
-                        hi: [0, 1, 2].map(|i| c.hi[i] - t[i].lo),
-                    };
+                    return translated(pool, &t, &c);
                 }
                 if !c.is_finite() {
                     return Aabb::infinite();
@@ -406,62 +410,17 @@ impl<'a> Bounds<'a> {
             } => self.edge_level(op, p, &children, r),
             Node::Round { r: radius, child } => self.level(child, r + self.hi(radius)),
             Node::Onion { t, child } => self.level(child, r + self.hi(t)),
-            Node::Repeat { period, child, .. } => {
-                let mut c = self.level(child, r);
-                for (i, &p) in period.iter().enumerate() {
-                    if !pool.known_is(p, 0.0) {
-                        c.lo[i] = -INF;
-                        c.hi[i] = INF;
-                    }
-                }
-                c
+            Node::Repeat { period, child, .. } | Node::RepeatMirrored { period, child } => {
+                repeated(pool, &period, &self.level(child, r))
             }
-            Node::RepeatPolar { axis, child, .. } => {
-                let c = self.level(child, r);
-                let a = axis as usize;
-                let r = c.radius_about(a);
-                let mut out = Aabb::centred([r; 3]);
-                out.lo[a] = c.lo[a];
-                out.hi[a] = c.hi[a];
-                out
-            }
-            Node::RepeatMirrored { period, child } => {
-                let c = self.level(child, r);
-                let mut out = c;
-                for (i, &p) in period.iter().enumerate() {
-                    if !pool.known_is(p, 0.0) {
-                        out.lo[i] = -INF;
-                        out.hi[i] = INF;
-                    }
-                }
-                out
-            }
+            Node::RepeatPolar { axis, child, .. } => turned_about(&self.level(child, r), axis),
             Node::RepeatLimited {
                 period,
                 count,
                 child,
                 ..
-            } => {
-                let c = self.level(child, r);
-                let p = self.hi3(period);
-                let reach = [0, 1, 2].map(|i| (count[i] as f32 - 1.0) * 0.5 * p[i]);
-                Aabb {
-                    lo: [0, 1, 2].map(|i| c.lo[i] - reach[i]),
-                    hi: [0, 1, 2].map(|i| c.hi[i] + reach[i]),
-                }
-            }
-            Node::Mirror { axes, child } => {
-                let c = self.level(child, r);
-                let mut out = c;
-                for (i, &folded) in axes.iter().enumerate() {
-                    if folded {
-                        let r = c.reach(i);
-                        out.lo[i] = -r;
-                        out.hi[i] = r;
-                    }
-                }
-                out
-            }
+            } => limited(self.hi3(period), count, &self.level(child, r)),
+            Node::Mirror { axes, child } => folded(axes, &self.level(child, r)),
             // A warp that is the identity (folding removes it) bounds like its child, so an
             // unfolded program is corrected exactly like its folded twin.
             Node::Twist {
@@ -471,15 +430,7 @@ impl<'a> Bounds<'a> {
                 base, rate, child, ..
             } if pool.known_is(base, 1.0) && pool.known_is(rate, 0.0) => self.level(child, r),
             Node::Bend { rate, child, .. } if pool.known_is(rate, 0.0) => self.level(child, r),
-            Node::Twist { axis, child, .. } => {
-                let c = self.level(child, r);
-                let a = axis as usize;
-                let r = c.radius_about(a);
-                let mut out = Aabb::centred([r; 3]);
-                out.lo[a] = c.lo[a];
-                out.hi[a] = c.hi[a];
-                out
-            }
+            Node::Twist { axis, child, .. } => turned_about(&self.level(child, r), axis),
             Node::Taper {
                 axis,
                 base,
@@ -502,25 +453,13 @@ impl<'a> Bounds<'a> {
                 towards,
                 child,
                 ..
-            } => {
-                let c = self.level(child, r);
-                let a = crate::node::bend_frame(along, towards).0 as usize;
-                let r = c.radius_about(a);
-                let mut out = Aabb::centred([r; 3]);
-                out.lo[a] = c.lo[a];
-                out.hi[a] = c.hi[a];
-                out
-            }
+            } => turned_about(
+                &self.level(child, r),
+                crate::node::bend_frame(along, towards).0,
+            ),
             // The child's halves move out by h; the inner box -h..h and the cross-sections
             // through the child's origin fill the gap.
-            Node::Elongate { h, child } => {
-                let c = self.level(child, r);
-                let h = self.hi3(h);
-                Aabb {
-                    lo: [0, 1, 2].map(|i| c.lo[i].min(0.0) - h[i]),
-                    hi: [0, 1, 2].map(|i| c.hi[i].max(0.0) + h[i]),
-                }
-            }
+            Node::Elongate { h, child } => elongated(self.hi3(h), &self.level(child, r)),
             Node::MirrorPlane { n, d, child } => {
                 let c = self.level(child, r);
                 if !c.is_finite() {
@@ -704,6 +643,70 @@ fn mirrored(pool: &ExprPool, n: V3, d: E, c: &Aabb) -> Aabb {
 /// running value included, so the dips add up.
 pub fn smooth_dip(k: f32, n: usize) -> f32 {
     0.25 * k * n.saturating_sub(1) as f32
+}
+
+/// Whether the motion `m` turns nothing, at every time.
+fn is_translation(pool: &ExprPool, m: &[E; 9]) -> bool {
+    m.iter().zip(IDENTITY).all(|(&e, i)| pool.known_is(e, i))
+}
+
+/// The box of `p` where `p + t` lies in `c`, for every `t` in its range.
+fn translated(pool: &ExprPool, t: &V3, c: &Aabb) -> Aabb {
+    let t = t.map(|e| pool.range(e));
+    Aabb {
+        lo: [0, 1, 2].map(|i| c.lo[i] - t[i].hi),
+        hi: [0, 1, 2].map(|i| c.hi[i] - t[i].lo),
+    }
+}
+
+/// Box `c` repeated along every axis whose `period` is not 0: all of those axes.
+fn repeated(pool: &ExprPool, period: &V3, c: &Aabb) -> Aabb {
+    let mut out = *c;
+    for (i, &p) in period.iter().enumerate() {
+        if !pool.known_is(p, 0.0) {
+            (out.lo[i], out.hi[i]) = (-INF, INF);
+        }
+    }
+    out
+}
+
+/// Box `c` repeated `count` times per axis, centred, at most `period` apart.
+fn limited(period: [f32; 3], count: [u32; 3], c: &Aabb) -> Aabb {
+    let reach = [0, 1, 2].map(|i| (count[i] as f32 - 1.0) * 0.5 * period[i]);
+    Aabb {
+        lo: [0, 1, 2].map(|i| c.lo[i] - reach[i]),
+        hi: [0, 1, 2].map(|i| c.hi[i] + reach[i]),
+    }
+}
+
+/// Box `c` made symmetric across the marked axes, which a fold of their signs reads.
+fn folded(axes: [bool; 3], c: &Aabb) -> Aabb {
+    let mut out = *c;
+    for (i, &fold) in axes.iter().enumerate() {
+        if fold {
+            let r = c.reach(i);
+            (out.lo[i], out.hi[i]) = (-r, r);
+        }
+    }
+    out
+}
+
+/// The box of every turn of box `c` about `axis`: the cylinder about it that holds them.
+fn turned_about(c: &Aabb, axis: u8) -> Aabb {
+    let a = axis as usize;
+    let r = c.radius_about(a);
+    let mut out = Aabb::centred([r; 3]);
+    (out.lo[a], out.hi[a]) = (c.lo[a], c.hi[a]);
+    out
+}
+
+/// Box `c` elongated by `h`: its halves moved out by h, the inner box -h..h and the
+/// cross-sections through the origin filling the gap.
+fn elongated(h: [f32; 3], c: &Aabb) -> Aabb {
+    Aabb {
+        lo: [0, 1, 2].map(|i| c.lo[i].min(0.0) - h[i]),
+        hi: [0, 1, 2].map(|i| c.hi[i].max(0.0) + h[i]),
+    }
 }
 
 const IDENTITY: [f32; 9] = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];

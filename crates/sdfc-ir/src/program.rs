@@ -109,7 +109,7 @@ impl Program {
     /// `Some(None)` where nothing but planes is left.
     pub fn floor_box(&self) -> Option<Option<([f32; 3], [f32; 3])>> {
         let f = self.floor?;
-        if f.lo == [f32::INFINITY; 3] && f.hi == [f32::NEG_INFINITY; 3] {
+        if f == crate::bounds::Aabb::empty() {
             return Some(None);
         }
         if f.lo.iter().chain(f.hi.iter()).all(|v| v.is_infinite()) {

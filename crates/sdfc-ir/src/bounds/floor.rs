@@ -11,7 +11,11 @@
 
 use std::collections::HashMap;
 
-use super::{Aabb, Bounds, INF, moving_rigid, rigid, smooth_dip};
+use super::plane::{capped, planar_box, reads_xy, revolved_box};
+use super::{
+    Aabb, Bounds, elongated, folded, is_translation, limited, mirrored, moving_rigid, repeated,
+    rigid, smooth_dip, translated, turned_about,
+};
 use crate::expr::ExprPool;
 use crate::grid::Grid;
 use crate::node::{Graph, N, Node};
@@ -102,66 +106,31 @@ impl<'a> Floors<'a> {
             | Node::Star { .. }
             | Node::Arc { .. } => self.exact(n),
             // iq's extrusion grows with the shape's field and is at least |z| - h.
-            Node::Extrude { h, child } => {
-                let c = self.of(child)?;
-                let z = hi(h);
-                Some(Floor {
-                    b: Aabb {
-                        lo: [c.b.lo[0], c.b.lo[1], -z],
-                        hi: [c.b.hi[0], c.b.hi[1], z],
-                    },
-                    exact: c.exact,
-                })
-            }
+            Node::Extrude { h, child } => self.moved(child, |c| capped(c, hi(h))),
             // The shape's excess at (|p.xz| - o, p.y) is at least the excess over the
             // cylinder its x extent sweeps, and that at least the cylinder's box's.
-            Node::Revolve { o, child } => {
-                let c = self.of(child)?;
-                let b = super::plane::revolved_box(&c.b, hi(o));
-                Some(Floor { b, exact: c.exact })
-            }
+            Node::Revolve { o, child } => self.moved(child, |c| revolved_box(c, hi(o))),
             // Outside the inner box the child sees p moved by at most h: its copies moved
             // that far lie in the grown box.
-            Node::Elongate { h, child } => {
-                let c = self.of(child)?;
-                let h = h.map(hi);
-                Some(Floor {
-                    b: Aabb {
-                        lo: [0, 1, 2].map(|i| c.b.lo[i].min(0.0) - h[i]),
-                        hi: [0, 1, 2].map(|i| c.b.hi[i].max(0.0) + h[i]),
-                    },
-                    exact: c.exact,
-                })
-            }
+            Node::Elongate { h, child } => self.moved(child, |c| elongated(h.map(hi), c)),
             Node::Gyroid { .. }
             | Node::Ellipsoid { .. }
             | Node::Stretch { .. }
             | Node::Edge { .. }
             | Node::Displace { .. } => None,
             Node::Transform { m, t, child } => {
-                let c = self.of(child)?;
-                let identity = m
-                    .iter()
-                    .zip([1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0])
-                    .all(|(&e, v)| pool.known_is(e, v));
-                if identity {
+                if is_translation(pool, &m) {
                     // The child sees p + t: its box moves by -t, for every t.
-                    let t = t.map(|e| pool.range(e));
-                    return Some(Floor {
-                        b: Aabb {
-                            lo: [0, 1, 2].map(|i| c.b.lo[i] - t[i].hi),
-                            hi: [0, 1, 2].map(|i| c.b.hi[i] - t[i].lo),
-                        },
-                        exact: c.exact,
-                    });
+                    return self.moved(child, |c| translated(pool, &t, c));
                 }
+                let c = self.of(child)?;
                 // A turn keeps the Euclidean distance, not the excess.
                 if !c.exact {
                     return None;
                 }
                 // A 2D shape turned in its plane.
-                if super::plane::reads_xy(pool, &m)
-                    && let Some(b) = super::plane::planar_box(pool, &m, &t, &c.b)
+                if reads_xy(pool, &m)
+                    && let Some(b) = planar_box(pool, &m, &t, &c.b)
                 {
                     return Some(Floor { b, exact: true });
                 }
@@ -230,42 +199,16 @@ impl<'a> Floors<'a> {
             }
             // Every cell's copy is the child moved by a whole period.
             Node::Repeat { period, child, .. } | Node::RepeatMirrored { period, child } => {
-                let mut c = self.of(child)?;
-                for (i, &p) in period.iter().enumerate() {
-                    if !pool.known_is(p, 0.0) {
-                        c.b.lo[i] = -INF;
-                        c.b.hi[i] = INF;
-                    }
-                }
-                Some(c)
+                self.moved(child, |c| repeated(pool, &period, c))
             }
             Node::RepeatLimited {
                 period,
                 count,
                 child,
                 ..
-            } => {
-                let c = self.of(child)?;
-                let reach = [0, 1, 2].map(|i| (count[i] as f32 - 1.0) * 0.5 * hi(period[i]));
-                Some(Floor {
-                    b: Aabb {
-                        lo: [0, 1, 2].map(|i| c.b.lo[i] - reach[i]),
-                        hi: [0, 1, 2].map(|i| c.b.hi[i] + reach[i]),
-                    },
-                    exact: c.exact,
-                })
-            }
+            } => self.moved(child, |c| limited(period.map(hi), count, c)),
             // The folded point's distance to the box made symmetric is the point's own.
-            Node::Mirror { axes, child } => {
-                let mut c = self.of(child)?;
-                for (i, &folded) in axes.iter().enumerate() {
-                    if folded {
-                        let r = c.b.reach(i);
-                        (c.b.lo[i], c.b.hi[i]) = (-r, r);
-                    }
-                }
-                Some(c)
-            }
+            Node::Mirror { axes, child } => self.moved(child, |c| folded(axes, c)),
             Node::MirrorPlane {
                 d,
                 n: normal,
@@ -276,7 +219,7 @@ impl<'a> Floors<'a> {
                     return None;
                 }
                 let b = if c.b.is_finite() {
-                    c.b.union(&super::mirrored(pool, normal, d, &c.b))
+                    c.b.union(&mirrored(pool, normal, d, &c.b))
                 } else {
                     Aabb::infinite()
                 };
@@ -288,11 +231,10 @@ impl<'a> Floors<'a> {
                 if !c.exact {
                     return None;
                 }
-                let a = axis as usize;
-                let r = c.b.radius_about(a);
-                let mut b = Aabb::centred([r; 3]);
-                (b.lo[a], b.hi[a]) = (c.b.lo[a], c.b.hi[a]);
-                Some(Floor { b, exact: true })
+                Some(Floor {
+                    b: turned_about(&c.b, axis),
+                    exact: true,
+                })
             }
             // A warp folding could not remove is the identity only where it is constant.
             Node::Twist {
@@ -316,6 +258,16 @@ impl<'a> Floors<'a> {
                 self.of(child)
             }
         }
+    }
+
+    /// The floor of a node that sees its child's field at moved points, which keeps whether
+    /// it is the Euclidean distance: the child's box under `f`.
+    fn moved(&mut self, child: N, f: impl FnOnce(&Aabb) -> Aabb) -> Option<Floor> {
+        let c = self.of(child)?;
+        Some(Floor {
+            b: f(&c.b),
+            exact: c.exact,
+        })
     }
 
     /// A (smooth) union dipping at most `dip` below the minimum: the children's boxes'

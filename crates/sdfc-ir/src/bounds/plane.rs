@@ -47,18 +47,21 @@ impl Bounds<'_> {
 
     /// An extrusion's box: the shape's xy extent, z capped at `h + r`.
     pub(super) fn extruded(&mut self, h: E, child: N, r: f32) -> Aabb {
-        let c = self.level(child, r);
-        let z = self.hi(h) + r;
-        Aabb {
-            lo: [c.lo[0], c.lo[1], -z],
-            hi: [c.hi[0], c.hi[1], z],
-        }
+        capped(&self.level(child, r), self.hi(h) + r)
     }
 
     /// A revolution's box: the shape's x extent plus the offset is the radius about y.
     pub(super) fn revolved(&mut self, o: E, child: N, r: f32) -> Aabb {
         let c = self.level(child, r);
         revolved_box(&c, self.hi(o))
+    }
+}
+
+/// A 2D shape's box `c` extruded: its xy extent, z from `-z` to `z`.
+pub(super) fn capped(c: &Aabb, z: f32) -> Aabb {
+    Aabb {
+        lo: [c.lo[0], c.lo[1], -z],
+        hi: [c.hi[0], c.hi[1], z],
     }
 }
 

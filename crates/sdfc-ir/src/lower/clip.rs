@@ -18,10 +18,7 @@ pub(super) fn apply(program: &mut Program) {
         let b = bounds.of(c);
         rest = Some(rest.map_or(b, |r| r.union(&b)));
     }
-    program.clip = rest.unwrap_or(Aabb {
-        lo: [f32::INFINITY; 3],
-        hi: [f32::NEG_INFINITY; 3],
-    });
+    program.clip = rest.unwrap_or(Aabb::empty());
 }
 
 /// The root union's children, or the root alone.

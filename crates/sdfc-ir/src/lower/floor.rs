@@ -9,10 +9,7 @@ use crate::program::Program;
 /// analytically (the shadow rays take those planes' own, linear, values).
 pub(super) fn apply(program: &mut Program) {
     let mut floors = Floors::new(&program.graph, &program.pool, &program.grids);
-    let mut floor: Option<Aabb> = Some(Aabb {
-        lo: [f32::INFINITY; 3],
-        hi: [f32::NEG_INFINITY; 3],
-    });
+    let mut floor = Some(Aabb::empty());
     for c in root_children(program) {
         if program.accel.clip && constant_plane(program, c).is_some() {
             continue;
