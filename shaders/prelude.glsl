@@ -1023,8 +1023,9 @@ vec2 march(vec3 ro, vec3 rd) {
 /// above 1 each step is over-relaxed by the factor a locally planar surface allows, estimated
 /// from the last two distances (Bálint and Valasek 2018; at most RELAX), and kept only where
 /// the unbounding spheres of its two ends overlap, so no surface is stepped over; otherwise
-/// the plain step is taken instead (Keinert et al. 2014). x = distance travelled (negative on
-/// a miss), y = steps taken.
+/// the plain step is taken instead (Keinert et al. 2014). The rejected sample's own sphere is
+/// free space too: once the plain steps' spheres reach it, the march goes on from it instead
+/// of stepping through it again. x = distance travelled (negative on a miss), y = steps taken.
 vec2 march(vec3 ro, vec3 rd, float cone) {
     float plane = scene_planes(ro, rd);
     vec2 span = scene_span(ro, rd);
@@ -1034,19 +1035,35 @@ vec2 march(vec3 ro, vec3 rd, float cone) {
     float omega = 1.0;
     float last_t = t;
     float last_d = 0.0;
+    // The last rejected sample, (t, d); d < 0: none, or one too near a surface to go on from.
+    vec2 gap = vec2(0.0, -1.0);
     int steps = 1;
     if (t <= end) {
         for (int i = 0; i < MAX_STEPS; i = i + 1) {
             steps = i + 1;
             float d = sdf_scene(ro + rd * t);
+            float hit = max(HIT_EPSILON, cone * t);
             if (omega > 1.0 && (d < 0.0 || d + last_d < t - last_t)) {
                 // The unbounding spheres no longer overlap: take the plain step instead.
+                gap = vec2(t, d >= hit ? d : -1.0);
                 t = last_t + last_d;
                 omega = 0.0;
                 continue;
             }
-            if (d < max(HIT_EPSILON, cone * t)) {
+            if (d < hit) {
                 return vec2(t, float(steps));
+            }
+            if (gap.y > 0.0 && t + d >= gap.x - gap.y) {
+                if (t < gap.x && t + d < gap.x + gap.y) {
+                    // This sphere reaches the rejected sample's: the ray is free up to its far
+                    // side, so step on from there, estimating the slope between the two.
+                    last_t = t;
+                    last_d = d;
+                    t = gap.x;
+                    d = gap.y;
+                    omega = 1.0;
+                }
+                gap.y = -1.0;
             }
             float w = 1.0;
             if (RELAX > 1.0 && i > 0 && omega > 0.0) {

@@ -1021,8 +1021,9 @@ fn march(ro: vec3<f32>, rd: vec3<f32>) -> vec2<f32> {
 /// above 1 each step is over-relaxed by the factor a locally planar surface allows, estimated
 /// from the last two distances (Bálint and Valasek 2018; at most RELAX), and kept only where
 /// the unbounding spheres of its two ends overlap, so no surface is stepped over; otherwise
-/// the plain step is taken instead (Keinert et al. 2014). x = distance travelled (negative on
-/// a miss), y = steps taken.
+/// the plain step is taken instead (Keinert et al. 2014). The rejected sample's own sphere is
+/// free space too: once the plain steps' spheres reach it, the march goes on from it instead
+/// of stepping through it again. x = distance travelled (negative on a miss), y = steps taken.
 fn march(ro: vec3<f32>, rd: vec3<f32>, cone: f32) -> vec2<f32> {
     let plane = scene_planes(ro, rd);
     let span = scene_span(ro, rd);
@@ -1032,19 +1033,35 @@ fn march(ro: vec3<f32>, rd: vec3<f32>, cone: f32) -> vec2<f32> {
     var omega = 1.0;
     var last_t = t;
     var last_d = 0.0;
+    // The last rejected sample, (t, d); d < 0: none, or one too near a surface to go on from.
+    var gap = vec2<f32>(0.0, -1.0);
     var steps = 1;
     if (t <= end) {
         for (var i = 0; i < MAX_STEPS; i = i + 1) {
             steps = i + 1;
-            let d = sdf_scene(ro + rd * t);
+            var d = sdf_scene(ro + rd * t);
+            let hit = max(HIT_EPSILON, cone * t);
             if (omega > 1.0 && (d < 0.0 || d + last_d < t - last_t)) {
                 // The unbounding spheres no longer overlap: take the plain step instead.
+                gap = vec2<f32>(t, select(-1.0, d, d >= hit));
                 t = last_t + last_d;
                 omega = 0.0;
                 continue;
             }
-            if (d < max(HIT_EPSILON, cone * t)) {
+            if (d < hit) {
                 return vec2<f32>(t, f32(steps));
+            }
+            if (gap.y > 0.0 && t + d >= gap.x - gap.y) {
+                if (t < gap.x && t + d < gap.x + gap.y) {
+                    // This sphere reaches the rejected sample's: the ray is free up to its far
+                    // side, so step on from there, estimating the slope between the two.
+                    last_t = t;
+                    last_d = d;
+                    t = gap.x;
+                    d = gap.y;
+                    omega = 1.0;
+                }
+                gap.y = -1.0;
             }
             var w = 1.0;
             if (RELAX > 1.0 && i > 0 && omega > 0.0) {

@@ -77,11 +77,11 @@ fn the_pixel_cone_keeps_the_picture_of_bounded_objects() {
     }
 }
 
-/// Task 6's horizon keeps it above half (its rays graze an infinite field; only the pixel
-/// cone cuts that, and it changes the picture).
+/// Task 6's rays graze an infinite field; the verified over-relaxation, going on from its
+/// rejected samples, halves its steps too (0.47x at this size).
 #[test]
-fn the_default_accelerations_halve_the_primary_steps_of_tasks_1_to_5() {
-    for i in 1..=5 {
+fn the_default_accelerations_halve_the_primary_steps_of_every_task() {
+    for i in 1..=6 {
         let (_, naive, fast) = check(&format!("scenes/task{i}.ron"), Accel::default());
         assert!(
             fast <= 0.5 * naive,
@@ -116,4 +116,50 @@ fn the_grid_keeps_the_picture_of_many_instances() {
     );
     eprintln!("the crowd with and without its grid: {d:?}");
     assert!(d.within_tolerance(), "the crowd with its grid: {d:?}");
+}
+
+/// Mean absolute error per channel (0..255) against the truth, a 4x4-supersampled naive render
+/// box-filtered down to `w` x `h`: of the naive 1-sample render and of `accel`'s.
+fn errors_against_the_truth(scene: &str, accel: Accel, w: u32, h: u32) -> (f64, f64) {
+    let naive = program_with(scene, Accel::naive());
+    let big = cpu::render(&naive, &request(&naive, 4 * w, 4 * h, 0.4, View::Shaded));
+    let req = request(&naive, w, h, 0.4, View::Shaded);
+    let error = |img: &sdfc_render::Image| {
+        let mut sum = 0.0;
+        for (i, &v) in img.rgba.iter().enumerate() {
+            let (c, px) = (i % 4, i / 4);
+            if c == 3 {
+                continue;
+            }
+            let (x, y) = ((px as u32 % w) * 4, (px as u32 / w) * 4);
+            let mut truth = 0.0;
+            for j in 0..16 {
+                let q = ((y + j / 4) * 4 * w + x + j % 4) as usize;
+                truth += big.rgba[q * 4 + c] as f64;
+            }
+            sum += (v as f64 - truth / 16.0).abs();
+        }
+        sum / (w * h * 3) as f64
+    };
+    let fast = program_with(scene, accel);
+    (
+        error(&cpu::render(&naive, &req)),
+        error(&cpu::render(&fast, &req)),
+    )
+}
+
+/// Issue 13's rule for an acceleration that moves sub-pixel detail: its picture is no farther
+/// from the truth than the naive 1-sample render's (within 1%, the noise of shading the same
+/// hits with tetrahedral instead of central-difference normals).
+#[test]
+fn the_default_accelerations_are_as_close_to_the_truth_as_naive() {
+    for i in 1..=6 {
+        let scene = format!("scenes/task{i}.ron");
+        let (naive, fast) = errors_against_the_truth(&scene, Accel::default(), 160, 120);
+        eprintln!("task {i}: error {fast:.3} accelerated vs {naive:.3} naive");
+        assert!(
+            fast <= naive * 1.01,
+            "task {i}: error {fast:.3} against the truth, naive {naive:.3}"
+        );
+    }
 }

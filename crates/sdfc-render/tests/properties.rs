@@ -1,6 +1,7 @@
 //! Properties of random valid scenes (proptest): they compile; every target passes naga; the
-//! CPU evaluator is finite and a valid distance bound; folding changes nothing; and the GPU
-//! (lavapipe in CI) renders them like the CPU renderer.
+//! CPU evaluator is finite and a valid distance bound; folding changes nothing; the
+//! accelerated march steps through no surface; and the GPU (lavapipe in CI) renders them like
+//! the CPU renderer.
 
 mod common;
 #[path = "../../sdfc-ir/tests/support/mod.rs"]
@@ -269,6 +270,85 @@ proptest! {
             }
         }
     }
+}
+
+/// Samples the field every 0.01 along the ray up to where `p`'s default march hits (or as far
+/// as the ray goes, on a miss): the first sample inside a solid, if any.
+fn solid_before_the_hit(p: &Program, ro: Vec3, rd: Vec3) -> Option<String> {
+    let (renderer, field) = (cpu::Renderer::new(p, 0.3), Frame::new(p, 0.3));
+    let (t, steps) = renderer.march(ro, rd, 0.0);
+    if steps >= p.settings.max_steps as f32 {
+        return None;
+    }
+    let upto = if t >= 0.0 {
+        t
+    } else {
+        p.settings.max_distance.min(60.0)
+    };
+    let mut s = 0.0f32;
+    while s < upto - 0.01 {
+        let d = field.distance(ro + rd * s);
+        if d <= -2e-3 {
+            return Some(format!(
+                "the march from {ro} along {rd} passed a solid at {s} (field {d}) before {t}"
+            ));
+        }
+        s += 0.01;
+    }
+    None
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(cases(64)))]
+
+    /// The default march (clipped, over-relaxed, going on from rejected samples) never passes
+    /// through a solid, whatever it skipped.
+    #[test]
+    fn the_accelerated_march_never_steps_through_a_surface(root in scene_node(), rays in proptest::collection::vec((point(), point()), 8)) {
+        let src = scene_text(&root);
+        let Some(p) = compile_with(&src, true, sdfc_ir::Accel::default()) else { return Ok(()) };
+        for (from, to) in rays {
+            // Eyes outside the scene's cube, looking into it, so many rays graze something.
+            let ro = from * 2.5;
+            let rd = (to * 0.5 - ro).normalize();
+            if let Some(e) = solid_before_the_hit(&p, ro, rd) {
+                prop_assert!(false, "{e}: {src}");
+            }
+        }
+    }
+}
+
+/// Rays skimming a slab over-relax along it (its slope is near 0), so their long steps leap
+/// thin walls standing on it and land beyond, where the overlap test rejects them: the march
+/// must then step up to each wall, not on from the rejected sample.
+#[test]
+fn the_accelerated_march_stops_at_thin_walls_beyond_a_grazed_slab() {
+    let walls: Vec<String> = (0..8)
+        .map(|i| {
+            format!(
+                "Translate(by: ({}, 0.6, 0), child: Box(half_size: (0.005, 0.6, 20)))",
+                -6.0 + 1.7 * i as f32
+            )
+        })
+        .collect();
+    let src = format!(
+        "Scene(root: Union([Translate(by: (0, -0.5, 0), child: Box(half_size: (20, 0.5, 20))), {}]))",
+        walls.join(", ")
+    );
+    let p = compile_with(&src, true, sdfc_ir::Accel::default()).expect("compiles");
+    let mut failures = vec![];
+    for i in 0..400 {
+        let (h, dz) = (0.02 + 0.003 * (i % 20) as f32, 0.01 * (i / 20) as f32);
+        let ro = Vec3::new(-19.0, 1.3 + h, -2.0);
+        let rd = Vec3::new(1.0, -0.06 - 0.002 * (i % 7) as f32, dz).normalize();
+        failures.extend(solid_before_the_hit(&p, ro, rd));
+    }
+    assert!(
+        failures.is_empty(),
+        "{} rays, e.g. {}",
+        failures.len(),
+        failures[0]
+    );
 }
 
 #[test]

@@ -154,7 +154,7 @@ pub fn shader(t: RenderTargetArg) -> ShaderPath {
 /// The one-line report of a render.
 pub fn summary(what: &str, img: &Image) -> String {
     format!(
-        "{what}: {}x{} in {:.1} ms on {}; steps per pixel: mean {:.1}, max {}",
+        "{what}: {}x{} in {:.1} ms on {}; steps per pixel: mean {:.2}, max {}",
         img.width,
         img.height,
         img.seconds * 1e3,

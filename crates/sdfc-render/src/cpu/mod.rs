@@ -136,7 +136,8 @@ impl<'a> Renderer<'a> {
     }
 
     /// The prelude's `march @fast`: clipped to the span and the planes, over-relaxed by the
-    /// planar estimate where the overlap test keeps it, hitting within the pixel cone.
+    /// planar estimate where the overlap test keeps it (going on from a rejected sample once
+    /// the plain steps reach its sphere), hitting within the pixel cone.
     fn march_fast(&self, ro: Vec3, rd: Vec3, cone: f32) -> (f32, f32) {
         let s = self.program.settings;
         let relax = self.program.accel.relax;
@@ -147,18 +148,31 @@ impl<'a> Renderer<'a> {
         // The factor of the step that led to t; 0 after a fallback, whose next step is plain.
         let mut omega = 1.0f32;
         let (mut last_t, mut last_d) = (t, 0.0f32);
+        // The last rejected sample, (t, d); d < 0: none, or one too near a surface to go on from.
+        let (mut gap_t, mut gap_d) = (0.0f32, -1.0f32);
         let mut steps = 1;
         if t <= end {
             for i in 0..s.max_steps {
                 steps = i + 1;
-                let d = self.sdf(ro + rd * t);
+                let mut d = self.sdf(ro + rd * t);
+                let hit = s.epsilon.max(cone * t);
                 if omega > 1.0 && (d < 0.0 || d + last_d < t - last_t) {
+                    (gap_t, gap_d) = (t, if d >= hit { d } else { -1.0 });
                     t = last_t + last_d;
                     omega = 0.0;
                     continue;
                 }
-                if d < s.epsilon.max(cone * t) {
+                if d < hit {
                     return (t, steps as f32);
+                }
+                if gap_d > 0.0 && t + d >= gap_t - gap_d {
+                    if t < gap_t && t + d < gap_t + gap_d {
+                        // This sphere reaches the rejected sample's: go on from its far side.
+                        (last_t, last_d) = (t, d);
+                        (t, d) = (gap_t, gap_d);
+                        omega = 1.0;
+                    }
+                    gap_d = -1.0;
                 }
                 let mut w = 1.0f32;
                 if relax > 1.0 && i > 0 && omega > 0.0 {
