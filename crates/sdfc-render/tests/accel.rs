@@ -123,24 +123,23 @@ fn the_grid_keeps_the_picture_of_many_instances() {
 fn errors_against_the_truth(scene: &str, accel: Accel, w: u32, h: u32) -> (f64, f64) {
     let naive = program_with(scene, Accel::naive());
     let big = cpu::render(&naive, &request(&naive, 4 * w, 4 * h, 0.4, View::Shaded));
-    let req = request(&naive, w, h, 0.4, View::Shaded);
+    // The truth, unquantised: RGB of each pixel, the mean of its 16 samples.
+    let truth: Vec<f64> = (0..w * h * 3)
+        .map(|i| {
+            let (c, px) = (i % 3, i / 3);
+            let (x, y) = ((px % w) * 4, (px / w) * 4);
+            let sum: u32 = (0..16)
+                .map(|j| big.rgba[(((y + j / 4) * 4 * w + x + j % 4) * 4 + c) as usize] as u32)
+                .sum();
+            sum as f64 / 16.0
+        })
+        .collect();
     let error = |img: &sdfc_render::Image| {
-        let mut sum = 0.0;
-        for (i, &v) in img.rgba.iter().enumerate() {
-            let (c, px) = (i % 4, i / 4);
-            if c == 3 {
-                continue;
-            }
-            let (x, y) = ((px as u32 % w) * 4, (px as u32 / w) * 4);
-            let mut truth = 0.0;
-            for j in 0..16 {
-                let q = ((y + j / 4) * 4 * w + x + j % 4) as usize;
-                truth += big.rgba[q * 4 + c] as f64;
-            }
-            sum += (v as f64 - truth / 16.0).abs();
-        }
-        sum / (w * h * 3) as f64
+        let rgb = img.rgba.chunks(4).flat_map(|p| &p[..3]);
+        let sum: f64 = rgb.zip(&truth).map(|(&v, &t)| (v as f64 - t).abs()).sum();
+        sum / truth.len() as f64
     };
+    let req = request(&naive, w, h, 0.4, View::Shaded);
     let fast = program_with(scene, accel);
     (
         error(&cpu::render(&naive, &req)),

@@ -272,30 +272,37 @@ proptest! {
     }
 }
 
-/// Samples the field every 0.01 along the ray up to where `p`'s default march hits (or as far
-/// as the ray goes, on a miss): the first sample inside a solid, if any.
-fn solid_before_the_hit(p: &Program, ro: Vec3, rd: Vec3) -> Option<String> {
+/// For each ray (origin, direction), samples the field every 0.01 up to where `p`'s march
+/// hits (or as far as the ray goes, on a miss): each first sample inside a solid, as a message.
+fn solids_before_the_hits(
+    p: &Program,
+    rays: impl IntoIterator<Item = (Vec3, Vec3)>,
+) -> Vec<String> {
     let (renderer, field) = (cpu::Renderer::new(p, 0.3), Frame::new(p, 0.3));
-    let (t, steps) = renderer.march(ro, rd, 0.0);
-    if steps >= p.settings.max_steps as f32 {
-        return None;
-    }
-    let upto = if t >= 0.0 {
-        t
-    } else {
-        p.settings.max_distance.min(60.0)
-    };
-    let mut s = 0.0f32;
-    while s < upto - 0.01 {
-        let d = field.distance(ro + rd * s);
-        if d <= -2e-3 {
-            return Some(format!(
-                "the march from {ro} along {rd} passed a solid at {s} (field {d}) before {t}"
-            ));
+    let mut found = vec![];
+    for (ro, rd) in rays {
+        let (t, steps) = renderer.march(ro, rd, 0.0);
+        if steps >= p.settings.max_steps as f32 {
+            continue;
         }
-        s += 0.01;
+        let upto = if t >= 0.0 {
+            t
+        } else {
+            p.settings.max_distance.min(60.0)
+        };
+        let mut s = 0.0f32;
+        while s < upto - 0.01 {
+            let d = field.distance(ro + rd * s);
+            if d <= -2e-3 {
+                found.push(format!(
+                    "the march from {ro} along {rd} passed a solid at {s} (field {d}) before {t}"
+                ));
+                break;
+            }
+            s += 0.01;
+        }
     }
-    None
+    found
 }
 
 proptest! {
@@ -307,14 +314,10 @@ proptest! {
     fn the_accelerated_march_never_steps_through_a_surface(root in scene_node(), rays in proptest::collection::vec((point(), point()), 8)) {
         let src = scene_text(&root);
         let Some(p) = compile_with(&src, true, sdfc_ir::Accel::default()) else { return Ok(()) };
-        for (from, to) in rays {
-            // Eyes outside the scene's cube, looking into it, so many rays graze something.
-            let ro = from * 2.5;
-            let rd = (to * 0.5 - ro).normalize();
-            if let Some(e) = solid_before_the_hit(&p, ro, rd) {
-                prop_assert!(false, "{e}: {src}");
-            }
-        }
+        // Eyes outside the scene's cube, looking into it, so many rays graze something.
+        let rays = rays.into_iter().map(|(from, to)| (from * 2.5, (to * 0.5 - from * 2.5).normalize()));
+        let found = solids_before_the_hits(&p, rays);
+        prop_assert!(found.is_empty(), "{}: {src}", found.join("; "));
     }
 }
 
@@ -336,13 +339,15 @@ fn the_accelerated_march_stops_at_thin_walls_beyond_a_grazed_slab() {
         walls.join(", ")
     );
     let p = compile_with(&src, true, sdfc_ir::Accel::default()).expect("compiles");
-    let mut failures = vec![];
-    for i in 0..400 {
+    let rays = (0..400).map(|i| {
         let (h, dz) = (0.02 + 0.003 * (i % 20) as f32, 0.01 * (i / 20) as f32);
         let ro = Vec3::new(-19.0, 1.3 + h, -2.0);
-        let rd = Vec3::new(1.0, -0.06 - 0.002 * (i % 7) as f32, dz).normalize();
-        failures.extend(solid_before_the_hit(&p, ro, rd));
-    }
+        (
+            ro,
+            Vec3::new(1.0, -0.06 - 0.002 * (i % 7) as f32, dz).normalize(),
+        )
+    });
+    let failures = solids_before_the_hits(&p, rays);
     assert!(
         failures.is_empty(),
         "{} rays, e.g. {}",
